@@ -32,7 +32,9 @@ endif()
 # Common compile settings for every graindrag target.
 add_library(graindrag_options INTERFACE)
 target_compile_features(graindrag_options INTERFACE cxx_std_20)
-target_compile_options(graindrag_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+# -fno-math-errno: sqrt never sets errno, so it is one instruction and loops with it vectorise
+# (results are unchanged: only the errno side effect of sqrt of a negative number goes).
+target_compile_options(graindrag_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -fno-math-errno
   $<$<BOOL:${GRAINDRAG_WERROR}>:-Werror>
   $<$<AND:$<CONFIG:Release>,$<BOOL:${GRAINDRAG_NATIVE}>>:-O3 -march=native>
   $<$<AND:$<CONFIG:Release>,$<NOT:$<BOOL:${GRAINDRAG_NATIVE}>>>:-O3>)

@@ -35,7 +35,7 @@ static void BM_ForceEvaluation(benchmark::State& b) {
     State s = paper_bed();
     NeighborList list;
     list.build(s.box, s.disks, s.intruder, 0.3);
-    PairForces scratch;
+    ForceScratch scratch;
     const auto p = paper_params();
     for (auto _ : b) benchmark::DoNotOptimize(compute_forces(p, s.box, s.disks, s.intruder, list, scratch));
     b.SetItemsProcessed(b.iterations() * static_cast<std::int64_t>(s.disks.n_mobile));

@@ -20,10 +20,11 @@ namespace graindrag::contact {
 ///    having travelled v0²/(2 μ_b g) (to O(v0 dt));
 ///  - friction never reverses a velocity, unlike an explicit −μ_b g v̂ term.
 inline Vec2 apply_basal_friction(Vec2 v, double mu_b_g, double dt) {
+    // Selects, not branches, so that the kick loops vectorise.
     const double speed = norm(v);
     const double dv = mu_b_g * dt;
-    if (speed <= dv) return {0.0, 0.0};
-    return (1.0 - dv / speed) * v;
+    const double keep = speed > dv ? 1.0 - dv / speed : 0.0;
+    return keep * v;
 }
 
 }  // namespace graindrag::contact

@@ -58,20 +58,17 @@ inline double normal_force(const PairCoefficients& c, double overlap, double nor
 /// the spring never stores energy that sliding has dissipated.
 inline ContactForce contact_force(const PairCoefficients& c, const ContactKinematics& k,
                                   double old_spring, double dt) {
-    ContactForce out;
-    out.normal = normal_force(c, k.overlap, k.normal_velocity);
+    // Written as selects, not branches: whether a contact slides is unpredictable, and the
+    // force loop runs this for every contact of every step.
+    const double normal = normal_force(c, k.overlap, k.normal_velocity);
     const double spring = old_spring + k.tangential_velocity * dt;
     const double trial = -c.k_t * spring - c.eta_t * k.tangential_velocity;
-    const double cap = c.mu * std::max(out.normal, 0.0);
-    if (std::abs(trial) > cap) {
-        out.tangential = std::copysign(cap, trial);
-        out.spring = c.k_t > 0.0 ? -(out.tangential + c.eta_t * k.tangential_velocity) / c.k_t : 0.0;
-        out.sliding = true;
-    } else {
-        out.tangential = trial;
-        out.spring = spring;
-    }
-    return out;
+    const double cap = c.mu * std::max(normal, 0.0);
+    const bool sliding = std::abs(trial) > cap;
+    const double tangential = sliding ? std::copysign(cap, trial) : trial;
+    const double slid_spring =
+        c.k_t > 0.0 ? -(tangential + c.eta_t * k.tangential_velocity) / c.k_t : 0.0;
+    return {normal, tangential, sliding ? slid_spring : spring, sliding};
 }
 
 }  // namespace graindrag::contact

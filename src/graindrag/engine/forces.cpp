@@ -2,7 +2,9 @@
 // Contact force passes over the neighbour list and the intruder candidates (engine layer).
 #include "graindrag/engine/forces.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "graindrag/contact/contact_force.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
@@ -25,53 +27,184 @@ struct MaxOverlap {
     }
 };
 
-/// Disk–disk contact (i, j): paper Eqs. (2)–(3). Lever arms end at the middle of the overlap,
-/// a_i = r_i − δ/2, a_j = r_j − δ/2 (a_i + a_j = |r_ij|), so Σ r×F + τ_i + τ_j = 0 exactly.
-/// With t = ẑ × n: v_t = v_ij·t − (a_i ω_i + a_j ω_j); τ_i = −a_i F_t, τ_j = −a_j F_t.
-inline void pair_contact(const EngineParams& prm, const geometry::Box& box, const Disks& d,
-                         std::size_t p, const Pair pr, NeighborList& list, PairForces& out,
-                         MaxOverlap& max_overlap, std::size_t& n_contacts) {
-    const Vec2 r_ij = box.minimum_image_wrapped(d.position[pr.i], d.position[pr.j]);
-    const double sum_r = d.radius[pr.i] + d.radius[pr.j];
-    const double dist2 = norm2(r_ij);
-    if (dist2 >= sum_r * sum_r) {  // open contact: no force, and the spring is forgotten
-        out.force[p] = {};
-        out.torque_i[p] = out.torque_j[p] = 0.0;
-        list.pair_spring[p] = 0.0;
-        return;
+/// The rows [row_begin, row_end) of one block and their pairs [pair_begin, pair_end).
+struct BlockRange {
+    std::uint32_t row_begin = 0, row_end = 0;
+    std::size_t pair_begin = 0, pair_end = 0;
+};
+
+BlockRange block_range(const NeighborList& list, std::size_t n_mobile, std::size_t n_blocks,
+                       std::size_t b) {
+    BlockRange r;
+    r.row_begin = static_cast<std::uint32_t>(n_mobile * b / n_blocks);
+    r.row_end = static_cast<std::uint32_t>(n_mobile * (b + 1) / n_blocks);
+    const auto first_row = [&](std::uint32_t row) {
+        return static_cast<std::size_t>(
+            std::partition_point(list.pairs.begin(), list.pairs.end(),
+                                 [row](const Pair& p) { return p.i < row; }) -
+            list.pairs.begin());
+    };
+    r.pair_begin = first_row(r.row_begin);
+    r.pair_end = b + 1 == n_blocks ? list.pairs.size() : first_row(r.row_end);
+    return r;
+}
+
+/// Contact law for the touching pairs [0, m) of one chunk: paper Eqs. (2)–(3). Lever arms end
+/// at the middle of the overlap, a_i = r_i − δ/2, a_j = r_j − δ/2 (a_i + a_j = |r_ij|), so
+/// Σ r×F + τ_i + τ_j = 0 exactly. With n = r_ij/|r_ij| (pointing to i) and t = ẑ × n:
+/// v_t = v_ij·t − (a_i ω_i + a_j ω_j); τ_i = −a_i F_t, τ_j = −a_j F_t.
+/// `ReducedMass`: LAMMPS damping η = γ m_eff (contact_params.hpp); otherwise one set of
+/// coefficients for every pair and no division for the reduced mass. A plain function of
+/// restrict pointers without branches: the compiler turns it into one vector loop.
+template <bool ReducedMass>
+void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
+                 const std::uint32_t* __restrict disk_i, const std::uint32_t* __restrict disk_j,
+                 const double* __restrict dx, const double* __restrict dy,
+                 const double* __restrict dist2, double* __restrict spring,
+                 const Vec2* __restrict velocity, const double* __restrict omega,
+                 const double* __restrict radius, const double* __restrict inv_mass,
+                 double* __restrict fx, double* __restrict fy, double* __restrict torque_i,
+                 double* __restrict torque_j, double* __restrict overlap_out) {
+    const PairCoefficients same_for_all = contact::pair_coefficients(law, 0.5);
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = disk_i[k], j = disk_j[k];
+        const double dist = std::sqrt(dist2[k]);
+        const double inv_dist = 1.0 / dist;
+        const Vec2 n{dx[k] * inv_dist, dy[k] * inv_dist};
+        const Vec2 t = perp(n);
+        const double r_i = radius[i], r_j = radius[j];
+        const double overlap = r_i + r_j - dist;
+        const double a_i = r_i - 0.5 * overlap, a_j = r_j - 0.5 * overlap;
+        const Vec2 v_ij{velocity[i].x - velocity[j].x, velocity[i].y - velocity[j].y};
+        const ContactKinematics kin{overlap, dot(v_ij, n),
+                                    dot(v_ij, t) - (a_i * omega[i] + a_j * omega[j])};
+        const PairCoefficients c =
+            ReducedMass ? contact::pair_coefficients(
+                              law, contact::reduced_mass_from_inverse(inv_mass[i], inv_mass[j]))
+                        : same_for_all;
+        const auto f = contact::contact_force(c, kin, spring[k], dt);
+        spring[k] = f.spring;
+        fx[k] = f.normal * n.x + f.tangential * t.x;
+        fy[k] = f.normal * n.y + f.tangential * t.y;
+        torque_i[k] = -a_i * f.tangential;
+        torque_j[k] = -a_j * f.tangential;
+        overlap_out[k] = overlap;
     }
-    const double dist = std::sqrt(dist2);
-    const Vec2 n = (1.0 / dist) * r_ij;
-    const Vec2 t = perp(n);
-    const double overlap = sum_r - dist;
-    const double a_i = d.radius[pr.i] - 0.5 * overlap, a_j = d.radius[pr.j] - 0.5 * overlap;
-    const Vec2 v_ij = d.velocity[pr.i] - d.velocity[pr.j];
-    const ContactKinematics k{
-        overlap, dot(v_ij, n),
-        dot(v_ij, t) - (a_i * d.angular_velocity[pr.i] + a_j * d.angular_velocity[pr.j])};
-    // The reduced mass matters only to the LAMMPS damping model; skip its division otherwise.
-    const double m_r = prm.contact.damping == contact::DampingModel::reduced_mass
-                           ? contact::reduced_mass_from_inverse(d.inv_mass[pr.i], d.inv_mass[pr.j])
-                           : 0.5;
-    const PairCoefficients c = contact::pair_coefficients(prm.contact, m_r);
-    const auto f = contact::contact_force(c, k, list.pair_spring[p], prm.dt);
-    list.pair_spring[p] = f.spring;
-    out.force[p] = f.normal * n + f.tangential * t;
-    out.torque_i[p] = -a_i * f.tangential;
-    out.torque_j[p] = -a_j * f.tangential;
-    max_overlap.offer(overlap, pr.i);
-    ++n_contacts;
+}
+
+/// Screen the candidate pairs [c0, c1): keep the touching ones (branch-free compaction into
+/// the chunk arrays) and forget the springs of the open ones. Returns the number kept.
+std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
+                         const Pair* __restrict pairs, const Vec2* __restrict position,
+                         const double* __restrict radius, double* __restrict spring_of,
+                         std::uint32_t* __restrict pair, std::uint32_t* __restrict disk_i,
+                         std::uint32_t* __restrict disk_j, double* __restrict dx,
+                         double* __restrict dy, double* __restrict dist2,
+                         double* __restrict spring) {
+    std::size_t m = 0;
+    for (std::size_t p = c0; p < c1; ++p) {
+        const Pair pr = pairs[p];
+        const Vec2 r_ij = box.minimum_image_wrapped(position[pr.i], position[pr.j]);
+        const double sum_r = radius[pr.i] + radius[pr.j];
+        const double d2 = norm2(r_ij);
+        const bool touch = d2 < sum_r * sum_r;
+        const double xi = spring_of[p];
+        pair[m] = static_cast<std::uint32_t>(p);
+        disk_i[m] = pr.i;
+        disk_j[m] = pr.j;
+        dx[m] = r_ij.x;
+        dy[m] = r_ij.y;
+        dist2[m] = d2;
+        spring[m] = xi;
+        m += touch ? 1 : 0;
+        spring_of[p] = touch ? xi : 0.0;
+    }
+    return m;
+}
+
+/// Disk–disk contacts of one block, chunk by chunk: screen the pairs (branch-free
+/// compaction of the touching ones; the springs of open pairs are forgotten), run the contact
+/// law over the touching ones, then add F to disk i (accumulated while its row lasts) and −F
+/// to disk j, or to the spill list when j lies beyond the block.
+template <bool ReducedMass>
+void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
+                Disks& d, NeighborList& list, const BlockRange& range, ForceBlock& blk) {
+    constexpr std::size_t chunk = ForceBlock::chunk;
+    blk.spilled.clear();
+    blk.max_overlap = 0.0;
+    blk.max_overlap_disk = -1;
+    blk.n_contacts = 0;
+    for (auto* v : {&blk.pair, &blk.disk_i, &blk.disk_j}) v->resize(chunk);
+    for (auto* v : {&blk.dx, &blk.dy, &blk.dist2, &blk.spring, &blk.fx, &blk.fy, &blk.torque_i,
+                    &blk.torque_j, &blk.overlap})
+        v->resize(chunk);
+    const Pair* pairs = list.pairs.data();
+    double* spring_of = list.pair_spring.data();
+    const Vec2* position = d.position.data();
+    const double* radius = d.radius.data();
+    Vec2* force = d.force.data();
+    double* torque = d.torque.data();
+
+    for (std::size_t c0 = range.pair_begin; c0 < range.pair_end; c0 += chunk) {
+        const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
+        const std::size_t m = screen_pairs(c0, c1, box, pairs, position, radius, spring_of,
+                                           blk.pair.data(), blk.disk_i.data(), blk.disk_j.data(),
+                                           blk.dx.data(), blk.dy.data(), blk.dist2.data(),
+                                           blk.spring.data());
+        contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(), blk.dx.data(),
+                                 blk.dy.data(), blk.dist2.data(), blk.spring.data(),
+                                 d.velocity.data(), d.angular_velocity.data(), radius,
+                                 d.inv_mass.data(), blk.fx.data(), blk.fy.data(),
+                                 blk.torque_i.data(), blk.torque_j.data(), blk.overlap.data());
+        constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+        std::uint32_t row = none;
+        Vec2 f_row{};
+        double tau_row = 0.0;
+        for (std::size_t k = 0; k < m; ++k) {
+            const std::uint32_t i = blk.disk_i[k], j = blk.disk_j[k];
+            if (i != row) {
+                if (row != none) {
+                    force[row] = f_row;
+                    torque[row] = tau_row;
+                }
+                row = i;
+                f_row = force[row];
+                tau_row = torque[row];
+            }
+            spring_of[blk.pair[k]] = blk.spring[k];
+            f_row.x += blk.fx[k];
+            f_row.y += blk.fy[k];
+            tau_row += blk.torque_i[k];
+            if (j < range.row_end) {
+                force[j].x -= blk.fx[k];
+                force[j].y -= blk.fy[k];
+                torque[j] += blk.torque_j[k];
+            } else {  // another block's disk, or a wall grain
+                blk.spilled.push_back({j, -blk.fx[k], -blk.fy[k], blk.torque_j[k]});
+            }
+            if (blk.overlap[k] > blk.max_overlap) {  // rows ascend: the first maximum has the least i
+                blk.max_overlap = blk.overlap[k];
+                blk.max_overlap_disk = i;
+            }
+        }
+        if (row != none) {
+            force[row] = f_row;
+            torque[row] = tau_row;
+        }
+        blk.n_contacts += m;
+    }
 }
 
 /// Disk–intruder contact for candidate k (paper App. A; exact closest point, ERRATA). The
 /// contact point c is the middle of the overlap; forces act there on both bodies, so the
 /// intruder torque c × (−F) carries the off-centre lever that drives the rotation instability.
 inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, const Disks& d,
-                             Intruder& body, NeighborList& list, std::size_t k, PairForces& out,
+                             const geometry::EllipseFrame& frame, Intruder& body,
+                             NeighborList& list, std::size_t k, ForceScratch& out,
                              MaxOverlap& max_overlap, std::int64_t& inside) {
     const std::uint32_t i = list.intruder_candidates[k];
     const Vec2 rel = box.minimum_image(d.position[i], body.position);
-    const auto g = geometry::disk_ellipse_contact(body.pose(), rel, d.radius[i]);
+    const auto g = geometry::disk_ellipse_contact(frame, rel, d.radius[i]);
     out.intruder_force[k] = {};
     out.intruder_torque[k] = 0.0;
     if (g.status != geometry::DiskEllipseStatus::touching) {
@@ -100,46 +233,50 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 
 }  // namespace
 
+std::size_t force_block_count(std::size_t n_mobile) {
+    // A power of two (so 2 and 4 threads split it evenly) with at least 2048 rows per block
+    // (so few contacts cross blocks), at most 256 blocks.
+    std::size_t blocks = 1;
+    while (blocks < 256 && n_mobile / (2 * blocks) >= 2048) blocks *= 2;
+    return blocks;
+}
+
 ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          Intruder& intruder, NeighborList& list, PairForces& scratch) {
-    const std::size_t n_pairs = list.pairs.size();
-    scratch.force.resize(n_pairs);
-    scratch.torque_i.resize(n_pairs);
-    scratch.torque_j.resize(n_pairs);
-    ForceStats stats;
-    MaxOverlap global_max;
-    std::size_t n_contacts = 0;
+                          Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
+    const std::size_t n = disks.size();
+    const std::size_t n_blocks = force_block_count(disks.n_mobile);
+    scratch.blocks.resize(n_blocks);
+    const bool reduced_mass = params.contact.damping == contact::DampingModel::reduced_mass;
+    const auto n_signed = static_cast<std::ptrdiff_t>(n);
+    const auto blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
 
 #pragma omp parallel
     {
-        MaxOverlap local_max;
-        std::size_t local_contacts = 0;
 #pragma omp for schedule(static)
-        for (std::size_t p = 0; p < n_pairs; ++p)
-            pair_contact(params, box, disks, p, list.pairs[p], list, scratch, local_max, local_contacts);
-#pragma omp critical
-        {
-            global_max.offer(local_max.value, local_max.index);
-            n_contacts += local_contacts;
+        for (std::ptrdiff_t i = 0; i < n_signed; ++i) {
+            disks.force[static_cast<std::size_t>(i)] = {};
+            disks.torque[static_cast<std::size_t>(i)] = 0.0;
         }
-        // Gather: each disk sums its pairs in canonical order (thread-count independent).
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < disks.size(); ++i) {
-            Vec2 f{};
-            double tau = 0.0;
-            for (std::uint32_t e = list.incidence_offset[i]; e < list.incidence_offset[i + 1]; ++e) {
-                const std::int32_t tag = list.incidence[e];
-                if (tag > 0) {
-                    f += scratch.force[static_cast<std::size_t>(tag - 1)];
-                    tau += scratch.torque_i[static_cast<std::size_t>(tag - 1)];
-                } else {
-                    f -= scratch.force[static_cast<std::size_t>(-tag - 1)];
-                    tau += scratch.torque_j[static_cast<std::size_t>(-tag - 1)];
-                }
-            }
-            disks.force[i] = f;
-            disks.torque[i] = tau;
+        for (std::ptrdiff_t b = 0; b < blocks_signed; ++b) {
+            const auto bu = static_cast<std::size_t>(b);
+            const BlockRange range = block_range(list, disks.n_mobile, n_blocks, bu);
+            if (reduced_mass)
+                disk_block<true>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
+            else
+                disk_block<false>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
         }
+    }
+
+    ForceStats stats;
+    MaxOverlap global_max;
+    for (const ForceBlock& blk : scratch.blocks) {
+        for (const SpilledForce& s : blk.spilled) {
+            disks.force[s.disk] += Vec2{s.force_x, s.force_y};
+            disks.torque[s.disk] += s.torque;
+        }
+        global_max.offer(blk.max_overlap, blk.max_overlap_disk);
+        stats.n_contacts += blk.n_contacts;
     }
 
     intruder.contact_force = {};
@@ -149,8 +286,9 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
         const std::size_t nc = list.intruder_candidates.size();
         scratch.intruder_force.resize(nc);
         scratch.intruder_torque.resize(nc);
+        const geometry::EllipseFrame frame = intruder.pose().frame();
         for (std::size_t k = 0; k < nc; ++k)
-            intruder_contact(params, box, disks, intruder, list, k, scratch, global_max,
+            intruder_contact(params, box, disks, frame, intruder, list, k, scratch, global_max,
                              stats.inside_intruder);
         for (std::size_t k = 0; k < nc; ++k) {
             disks.force[list.intruder_candidates[k]] += scratch.intruder_force[k];
@@ -159,7 +297,6 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
     }
     stats.max_overlap = global_max.value;
     stats.max_overlap_disk = global_max.index;
-    stats.n_contacts = n_contacts;
     return stats;
 }
 
@@ -176,10 +313,11 @@ double contact_potential_energy(const EngineParams& params, const geometry::Box&
             energy += 0.5 * k_n * overlap * overlap + 0.5 * k_t * list.pair_spring[p] * list.pair_spring[p];
     }
     if (!intruder.present) return energy;
+    const geometry::EllipseFrame frame = intruder.pose().frame();
     for (std::size_t k = 0; k < list.intruder_candidates.size(); ++k) {
         const std::uint32_t i = list.intruder_candidates[k];
         const auto g = geometry::disk_ellipse_contact(
-            intruder.pose(), box.minimum_image(disks.position[i], intruder.position), disks.radius[i]);
+            frame, box.minimum_image(disks.position[i], intruder.position), disks.radius[i]);
         if (g.status == geometry::DiskEllipseStatus::touching)
             energy += 0.5 * k_n * g.overlap * g.overlap + 0.5 * k_t * list.intruder_spring[k] * list.intruder_spring[k];
     }

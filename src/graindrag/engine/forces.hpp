@@ -21,22 +21,58 @@ struct ForceStats {
     std::size_t n_contacts = 0;        ///< touching disk–disk pairs
 };
 
-/// Scratch per-pair results, reused across steps (no allocation per step once sized).
-struct PairForces {
-    std::vector<Vec2> force;       ///< on disk i from disk j               [k_n d]
-    std::vector<double> torque_i;  ///< [k_n d²]
-    std::vector<double> torque_j;  ///< [k_n d²]
+/// A force on a disk outside the block that found it (see compute_forces), applied after
+/// the blocks in the order it was found.
+struct SpilledForce {
+    std::uint32_t disk = 0;
+    double force_x = 0.0;  ///< [k_n d]
+    double force_y = 0.0;
+    double torque = 0.0;   ///< [k_n d²]
+};
+
+/// Per-block work space of the disk–disk pass, reused across steps.
+struct ForceBlock {
+    static constexpr std::size_t chunk = 256;  ///< pairs screened before their contacts run
+    // One entry per touching pair of the current chunk (structure of arrays, so that the
+    // contact law runs as a vector loop):
+    std::vector<std::uint32_t> pair, disk_i, disk_j;  ///< pair index p and its disks
+    std::vector<double> dx, dy, dist2;     ///< r_ij and |r_ij|²                          [d]
+    std::vector<double> spring;            ///< ξ before, then after this step              [d]
+    std::vector<double> fx, fy;            ///< force on i                               [k_n d]
+    std::vector<double> torque_i, torque_j;  ///<                                       [k_n d²]
+    std::vector<double> overlap;           ///<                                           [d]
+    std::vector<SpilledForce> spilled;
+    double max_overlap = 0.0;
+    std::int64_t max_overlap_disk = -1;
+    std::size_t n_contacts = 0;
+};
+
+/// Scratch reused across steps (no allocation per step once sized).
+struct ForceScratch {
+    std::vector<ForceBlock> blocks;
     std::vector<Vec2> intruder_force;     ///< on candidate disk from the intruder
     std::vector<double> intruder_torque;  ///< on the candidate disk
 };
 
+/// Rows (first disk of a pair) per block: the mobile disks are cut into a fixed number of
+/// contiguous blocks that depends on n_mobile only — never on the thread count or on the
+/// neighbour list — so the summation order, and hence every bit of the result, is the same
+/// for any number of threads and across restarts.
+std::size_t force_block_count(std::size_t n_mobile);
+
 /// Evaluate all contact forces at the current positions and velocities and update the
-/// springs (so call exactly once per step). Two passes, both thread-parallel and free of
-/// atomics: (1) each pair writes its own force; (2) each disk gathers its pairs in canonical
-/// order. The intruder's sum runs serially in candidate order. Results are bit-identical for
-/// any thread count. Forces on fixed grains are computed but never used.
+/// springs (so call exactly once per step).
+///
+/// Disk–disk pass, one block of rows at a time (blocks run in parallel, no atomics): chunks of
+/// the candidate pairs are screened branch-free for overlap and compacted, then the contact
+/// law runs over the touching pairs only and adds F to disk i and −F to disk j at once
+/// (Newton's third law). A disk j beyond the block (including the fixed wall grains) receives
+/// its share through the block's spill list, applied after all blocks in block order. Every
+/// disk's force is thus a fixed sequence of additions: its own block's contacts in (i, j)
+/// order, then the spills in block order. The intruder's candidates follow, serially in
+/// candidate order.
 ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          Intruder& intruder, NeighborList& list, PairForces& scratch);
+                          Intruder& intruder, NeighborList& list, ForceScratch& scratch);
 
 /// Elastic energy stored in the contacts: Σ ½ k_n δ² + ½ k_t ξ² over disk–disk and
 /// disk–intruder contacts (for the energy-conservation checks; O(pairs), not in the time loop).

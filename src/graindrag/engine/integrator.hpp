@@ -20,6 +20,11 @@ void kick_disks(Disks& disks, double h, double mu_b_g);
 double drift_disks(const geometry::Box& box, Disks& disks, double dt,
                    const std::vector<Vec2>& reference = {});
 
+/// The first half kick and the drift of a step in one pass over the disks (the same
+/// arithmetic as kick_disks then drift_disks, one trip through memory instead of two).
+double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
+                        double dt, const std::vector<Vec2>& reference);
+
 /// Half kick of the intruder with its contact force plus the constant pull (no basal friction).
 void kick_intruder(Intruder& intruder, double h);
 

@@ -25,7 +25,7 @@ std::size_t relax_overlaps(const geometry::Box& box, Disks& disks, const Intrude
     std::fill(work.inv_mass.begin(), work.inv_mass.begin() + static_cast<std::ptrdiff_t>(work.n_mobile), 1.0);
     std::fill(work.velocity.begin(), work.velocity.end(), Vec2{});
     NeighborList list;
-    PairForces scratch;
+    ForceScratch scratch;
     // FIRE constants (Bitzek 2006): N_min = 5, f_inc = 1.1, f_dec = 0.5, α0 = 0.1, f_α = 0.99.
     double dt = 0.05, alpha = 0.1;
     const double dt_max = 0.5;

@@ -46,9 +46,9 @@ void Simulation::step() {
     const double dt = params_.dt, h = 0.5 * dt;
     const double mu_b_g = params_.basal_mu * params_.gravity;
     Disks& d = state_.disks;
-    kick_disks(d, h, mu_b_g);
     kick_intruder(state_.intruder, h);
-    const double max_displacement2 = drift_disks(state_.box, d, dt, list_.reference_positions());
+    const double max_displacement2 =
+        kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions());
     drift_intruder(state_.intruder, dt);
     state_.step += 1;
     state_.time += dt;

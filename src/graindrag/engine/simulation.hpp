@@ -49,7 +49,7 @@ private:
     EngineParams params_;
     State state_;
     NeighborList list_;
-    PairForces scratch_;
+    ForceScratch scratch_;
     ForceStats stats_;
 };
 

@@ -27,12 +27,14 @@ struct Box {
     /// minimum_image there, bit for bit. The hot loops use it; the intruder, whose position is
     /// not wrapped, must use minimum_image.
     [[nodiscard]] Vec2 minimum_image_wrapped(Vec2 a, Vec2 b) const {
+        // Written as arithmetic on the comparisons so that it compiles to selects, not to
+        // branches that mispredict for the pairs across the seam.
         Vec2 r = a - b;
         const double hx = 0.5 * length_x;
-        r.x += r.x > hx ? -length_x : (r.x < -hx ? length_x : 0.0);
+        r.x -= length_x * (static_cast<double>(r.x > hx) - static_cast<double>(r.x < -hx));
         if (periodic_y) {
             const double hy = 0.5 * length_y;
-            r.y += r.y > hy ? -length_y : (r.y < -hy ? length_y : 0.0);
+            r.y -= length_y * (static_cast<double>(r.y > hy) - static_cast<double>(r.y < -hy));
         }
         return r;
     }
@@ -42,6 +44,18 @@ struct Box {
         p.x -= shift * length_x;
         if (periodic_y) p.y -= length_y * std::floor((p.y + 0.5 * length_y) / length_y);
         return static_cast<int>(shift);
+    }
+    /// `wrap` for a point that left the primary cell by less than one box length (the drift of
+    /// one step): compare-and-subtract, no division. Returns the image shift in x (−1, 0, +1).
+    int wrap_once(Vec2& p) const {
+        const double hx = 0.5 * length_x;
+        const int shift = (p.x >= hx ? 1 : 0) - (p.x < -hx ? 1 : 0);
+        p.x -= shift * length_x;
+        if (periodic_y) {
+            const double hy = 0.5 * length_y;
+            p.y -= length_y * ((p.y >= hy ? 1.0 : 0.0) - (p.y < -hy ? 1.0 : 0.0));
+        }
+        return shift;
     }
     [[nodiscard]] double area() const { return length_x * length_y; }
 };

@@ -9,12 +9,22 @@
 
 namespace graindrag::geometry {
 
-DiskEllipseContact disk_ellipse_contact(const EllipsePose& e, Vec2 rel, double radius) {
+DiskEllipseContact disk_ellipse_contact(const EllipseFrame& e, Vec2 rel, double radius) {
     DiskEllipseContact c;  // separated, all fields zero
     const double R1 = e.semi_major, R2 = e.semi_minor;
     const Vec2 p = e.to_body(rel);
     // Conservative: the offset curve at distance r lies inside the box |x'| ≤ R1 + r, |y'| ≤ R2 + r.
     if (std::fabs(p.x) > R1 + radius || std::fabs(p.y) > R2 + radius) return c;
+    // Also conservative: E(R1, R2) ⊕ disk(r) ⊆ E(R1 + r R1/R2, R2 + r), because the disk lies
+    // inside the ellipse (r/R2)·E(R1, R2) and the Minkowski sum of two homothetic ellipses is
+    // their homothetic sum. It rejects the candidates off the ends of the minor axis' box.
+    const double outer_x = p.x / (R1 * (1.0 + radius / R2)), outer_y = p.y / (R2 + radius);
+    if (outer_x * outer_x + outer_y * outer_y > 1.0) return c;
+    // A centre strictly inside the ellipse is an error for the caller; no distance needed.
+    if ((p.x / R1) * (p.x / R1) + (p.y / R2) * (p.y / R2) < 1.0) {
+        c.status = DiskEllipseStatus::centre_inside;
+        return c;
+    }
 
     const ClosestPoint cp = closest_point_on_ellipse(R1, R2, p);
     if (cp.inside) {

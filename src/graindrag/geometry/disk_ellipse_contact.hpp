@@ -26,6 +26,9 @@ struct DiskEllipseContact {
 /// `closest_point_on_ellipse` (paper App. A; ERRATA: the offset curve is not an ellipse, so the
 /// paper's elliptic pre-test would miss overlaps up to 0.035 d). A centre strictly inside the
 /// ellipse gives `centre_inside`: the caller must treat it as an error.
-DiskEllipseContact disk_ellipse_contact(const EllipsePose& e, Vec2 rel, double radius);
+DiskEllipseContact disk_ellipse_contact(const EllipseFrame& e, Vec2 rel, double radius);
+inline DiskEllipseContact disk_ellipse_contact(const EllipsePose& e, Vec2 rel, double radius) {
+    return disk_ellipse_contact(e.frame(), rel, radius);
+}
 
 }  // namespace graindrag::geometry

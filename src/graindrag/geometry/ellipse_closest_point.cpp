@@ -29,6 +29,24 @@ double secular_root(double r0, double z0, double z1, double g) {
     const double n0 = r0 * z0;
     const double rm1 = r0 - 1.0;  // ≥ 0: s + r0 = u + (r0 − 1) without cancellation
     // Inside (g < 0): s ∈ [z1 − 1, 0]; outside: s ∈ [0, |(n0, z1)| − 1] (Eberly, GetRoot).
+    if (g > 0.0) {
+        // Outside: G is convex and decreasing in u and G(1) = g > 0, so Newton's iterates
+        // from u = 1 rise monotonically to the root and never overshoot (a convex function
+        // lies above its tangents). Near the boundary, where every contact is, that is 3–6
+        // iterations instead of ~55 bisections; the loop ends when round-off stops the rise.
+        double u = 1.0;
+        for (int i = 0; i < 200; ++i) {
+            const double s_r0 = u + rm1;
+            const double a = n0 / s_r0;
+            const double b = z1 / u;
+            const double gu = a * a + b * b - 1.0;
+            const double slope = -2.0 * (a * a / s_r0 + b * b / u);  // G'(u) < 0
+            const double next = u - gu / slope;
+            if (!(next > u)) break;
+            u = next;
+        }
+        return u;
+    }
     double u0 = g < 0.0 ? z1 : 1.0;
     double u1 = g < 0.0 ? 1.0 : std::hypot(n0, z1);
     double u = 0.5 * (u0 + u1);

@@ -59,7 +59,7 @@ TEST(Forces, NewtonThirdLawAndTorqueBalanceForEveryContactType) {
         Rng rng(seed + 100);
         for (auto& xi : list.pair_spring) xi = rng.uniform(-0.02, 0.02);
         for (auto& xi : list.intruder_spring) xi = rng.uniform(-0.02, 0.02);
-        PairForces scratch;
+        ForceScratch scratch;
         const auto stats = compute_forces(params, s.box, s.disks, s.intruder, list, scratch);
         ASSERT_GT(stats.n_contacts, 50u);
         ASSERT_GE(s.intruder.n_contacts, 3);
@@ -95,7 +95,7 @@ TEST(Forces, GrainOnTiltedEllipseTorqueIncreasesTilt) {
         s.disks.add({hi, 0.0}, 1.0, false);
         NeighborList list;
         list.build(s.box, s.disks, s.intruder, 0.3);
-        PairForces scratch;
+        ForceScratch scratch;
         compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
         ASSERT_EQ(s.intruder.n_contacts, 1);
         EXPECT_LT(s.intruder.contact_force.x, 0.0);  // the grain resists the pull
@@ -107,7 +107,7 @@ TEST(Forces, GrainOnTiltedEllipseTorqueIncreasesTilt) {
     s.disks.add({7.99, 0.0}, 1.0, false);
     NeighborList list;
     list.build(s.box, s.disks, s.intruder, 0.3);
-    PairForces scratch;
+    ForceScratch scratch;
     compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
     EXPECT_NEAR(s.intruder.contact_torque, 0.0, 1e-15);
 }
@@ -118,7 +118,7 @@ TEST(Forces, CentreInsideIntruderIsReported) {
     s.disks.add({7.0, 0.0}, 1.0, false);
     NeighborList list;
     list.build(s.box, s.disks, s.intruder, 0.3);
-    PairForces scratch;
+    ForceScratch scratch;
     const auto stats = compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
     EXPECT_EQ(stats.inside_intruder, 0);
 }
