@@ -9,6 +9,7 @@
 #endif
 
 #include "../support/two_body.hpp"
+#include "graindrag/engine/forces.hpp"
 #include "graindrag/engine/system_builder.hpp"
 #include "graindrag/io/checkpoint.hpp"
 
@@ -78,7 +79,41 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalTrajectories) {
     omp_set_num_threads(saved);
     expect_identical(one.state(), two.state());
 }
+
+// The force pass cuts the rows into blocks fixed by N alone; contacts across blocks and with
+// the wall grains go through spill lists. With 4 blocks on 1, 2 and 3 threads (3 splits the
+// blocks unevenly) the trajectories must still agree bit for bit.
+TEST(Determinism, ForceBlocksAndSpillsAreThreadCountIndependent) {
+    SystemParams sys{.n_grains = 8400};
+    IntruderParams in{.angle = 0.3, .drag_force = 0.2};
+    const State start = build_packed_state(sys, in, PackingParams{.seed = 4, .velocity_spread = 0.01});
+    ASSERT_EQ(force_block_count(start.disks.n_mobile), 4u);
+    const int saved = omp_get_max_threads();
+    std::vector<State> ends;
+    for (int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        Simulation sim(model(), start);
+        sim.run(300);
+        ends.push_back(sim.state());
+    }
+    omp_set_num_threads(saved);
+    expect_identical(ends[0], ends[1]);
+    expect_identical(ends[0], ends[2]);
+}
 #endif
+
+TEST(ForceBlocks, CountIsAPowerOfTwoWithAtLeast2048RowsEach) {
+    EXPECT_EQ(force_block_count(0), 1u);
+    EXPECT_EQ(force_block_count(4095), 1u);
+    EXPECT_EQ(force_block_count(4096), 2u);
+    EXPECT_EQ(force_block_count(10000), 4u);
+    EXPECT_EQ(force_block_count(1000000), 256u);
+    for (std::size_t n : {5000u, 70000u, 300000u}) {
+        const std::size_t b = force_block_count(n);
+        EXPECT_EQ(b & (b - 1), 0u);
+        EXPECT_GE(n / b, 2048u);
+    }
+}
 
 // The same seed gives the same packing; it is overlap-free to the requested tolerance.
 TEST(Packing, ReproducibleAndOverlapFree) {

@@ -92,15 +92,21 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
     }
 }
 
-/// Screen the candidate pairs [c0, c1): keep the touching ones (branch-free compaction into
-/// the chunk arrays) and forget the springs of the open ones. Returns the number kept.
+/// Screen the candidate pairs [c0, c1): gather the touching ones by a branch-free compaction
+/// into contiguous arrays for the contact law (pair offset q = p − c0, disks, r_ij, |r_ij|²,
+/// spring), and forget the springs of the open ones. Deliberately scalar: the loop-carried
+/// count keeps the compiler from turning it into a gather loop, which measured 1.6× slower.
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
                          const double* __restrict radius, double* __restrict spring_of,
-                         std::uint32_t* __restrict pair, std::uint32_t* __restrict disk_i,
-                         std::uint32_t* __restrict disk_j, double* __restrict dx,
-                         double* __restrict dy, double* __restrict dist2,
-                         double* __restrict spring) {
+                         ForceBlock& out) {
+    std::uint32_t* __restrict touching = out.touching.data();
+    std::uint32_t* __restrict disk_i = out.disk_i.data();
+    std::uint32_t* __restrict disk_j = out.disk_j.data();
+    double* __restrict dx = out.contact_dx.data();
+    double* __restrict dy = out.contact_dy.data();
+    double* __restrict dist2 = out.contact_dist2.data();
+    double* __restrict spring = out.spring.data();
     std::size_t m = 0;
     for (std::size_t p = c0; p < c1; ++p) {
         const Pair pr = pairs[p];
@@ -109,7 +115,7 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const double d2 = norm2(r_ij);
         const bool touch = d2 < sum_r * sum_r;
         const double xi = spring_of[p];
-        pair[m] = static_cast<std::uint32_t>(p);
+        touching[m] = static_cast<std::uint32_t>(p - c0);
         disk_i[m] = pr.i;
         disk_j[m] = pr.j;
         dx[m] = r_ij.x;
@@ -122,9 +128,9 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     return m;
 }
 
-/// Disk–disk contacts of one block, chunk by chunk: screen the pairs (branch-free
-/// compaction of the touching ones; the springs of open pairs are forgotten), run the contact
-/// law over the touching ones, then add F to disk i (accumulated while its row lasts) and −F
+/// Disk–disk contacts of one block, chunk by chunk: screen the pairs (branch-free compaction
+/// of the touching ones; the springs of open pairs are forgotten), the contact law over the
+/// touching ones (a vector loop), then add F to disk i (accumulated while its row lasts) and −F
 /// to disk j, or to the spill list when j lies beyond the block.
 template <bool ReducedMass>
 void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
@@ -134,9 +140,9 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.max_overlap = 0.0;
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
-    for (auto* v : {&blk.pair, &blk.disk_i, &blk.disk_j}) v->resize(chunk);
-    for (auto* v : {&blk.dx, &blk.dy, &blk.dist2, &blk.spring, &blk.fx, &blk.fy, &blk.torque_i,
-                    &blk.torque_j, &blk.overlap})
+    for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk);
+    for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
+                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap})
         v->resize(chunk);
     const Pair* pairs = list.pairs.data();
     double* spring_of = list.pair_spring.data();
@@ -147,21 +153,20 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
 
     for (std::size_t c0 = range.pair_begin; c0 < range.pair_end; c0 += chunk) {
         const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
-        const std::size_t m = screen_pairs(c0, c1, box, pairs, position, radius, spring_of,
-                                           blk.pair.data(), blk.disk_i.data(), blk.disk_j.data(),
-                                           blk.dx.data(), blk.dy.data(), blk.dist2.data(),
-                                           blk.spring.data());
-        contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(), blk.dx.data(),
-                                 blk.dy.data(), blk.dist2.data(), blk.spring.data(),
-                                 d.velocity.data(), d.angular_velocity.data(), radius,
-                                 d.inv_mass.data(), blk.fx.data(), blk.fy.data(),
-                                 blk.torque_i.data(), blk.torque_j.data(), blk.overlap.data());
+        const std::size_t m = screen_pairs(c0, c1, box, pairs, position, radius, spring_of, blk);
+        contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(),
+                                 blk.contact_dx.data(), blk.contact_dy.data(),
+                                 blk.contact_dist2.data(), blk.spring.data(), d.velocity.data(),
+                                 d.angular_velocity.data(), radius, d.inv_mass.data(),
+                                 blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
+                                 blk.torque_j.data(), blk.overlap.data());
         constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
         std::uint32_t row = none;
         Vec2 f_row{};
         double tau_row = 0.0;
         for (std::size_t k = 0; k < m; ++k) {
             const std::uint32_t i = blk.disk_i[k], j = blk.disk_j[k];
+            spring_of[c0 + blk.touching[k]] = blk.spring[k];
             if (i != row) {
                 if (row != none) {
                     force[row] = f_row;
@@ -171,7 +176,6 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                 f_row = force[row];
                 tau_row = torque[row];
             }
-            spring_of[blk.pair[k]] = blk.spring[k];
             f_row.x += blk.fx[k];
             f_row.y += blk.fy[k];
             tau_row += blk.torque_i[k];

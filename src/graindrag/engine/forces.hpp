@@ -33,14 +33,15 @@ struct SpilledForce {
 /// Per-block work space of the disk–disk pass, reused across steps.
 struct ForceBlock {
     static constexpr std::size_t chunk = 256;  ///< pairs screened before their contacts run
-    // One entry per touching pair of the current chunk (structure of arrays, so that the
-    // contact law runs as a vector loop):
-    std::vector<std::uint32_t> pair, disk_i, disk_j;  ///< pair index p and its disks
-    std::vector<double> dx, dy, dist2;     ///< r_ij and |r_ij|²                          [d]
-    std::vector<double> spring;            ///< ξ before, then after this step              [d]
-    std::vector<double> fx, fy;            ///< force on i                               [k_n d]
-    std::vector<double> torque_i, torque_j;  ///<                                       [k_n d²]
-    std::vector<double> overlap;           ///<                                           [d]
+    // One entry per touching pair k of the current chunk (structure of arrays, so that the
+    // contact law runs as one vector loop):
+    std::vector<std::uint32_t> touching;        ///< its pair's offset in the chunk
+    std::vector<std::uint32_t> disk_i, disk_j;  ///< its disks
+    std::vector<double> contact_dx, contact_dy, contact_dist2;  ///< r_ij, |r_ij|²     [d]
+    std::vector<double> spring;                 ///< ξ before, then after this step      [d]
+    std::vector<double> fx, fy;                 ///< force on i                       [k_n d]
+    std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
+    std::vector<double> overlap;                ///<                                     [d]
     std::vector<SpilledForce> spilled;
     double max_overlap = 0.0;
     std::int64_t max_overlap_disk = -1;

@@ -42,7 +42,6 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     std::swap(pair_spring, old_springs_);
     build_pairs(box, disks, skin);
     merge_springs(old_pairs_, old_springs_, pairs, pair_spring, pair_less);
-    build_incidence(disks.size());
 
     std::swap(intruder_candidates, old_candidates_);
     std::swap(intruder_spring, old_springs_);
@@ -79,12 +78,14 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     const double cell_x = box.length_x / ncx, cell_y = y_range / ncy;
     const double y0 = box.periodic_y ? -0.5 * box.length_y : -0.5 * box.length_y - y_margin;
     const std::size_t n = disks.size();
-    std::vector<int> cell_of(n);
+    std::vector<int> cell_of(n), column_of(n), row_of(n);
     std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(ncx * ncy) + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 p = disks.position[i];
         const int cx = std::clamp(static_cast<int>((p.x + 0.5 * box.length_x) / cell_x), 0, ncx - 1);
         const int cy = std::clamp(static_cast<int>((p.y - y0) / cell_y), 0, ncy - 1);
+        column_of[i] = cx;
+        row_of[i] = cy;
         cell_of[i] = cy * ncx + cx;
         ++cell_start[static_cast<std::size_t>(cell_of[i]) + 1];
     }
@@ -112,13 +113,16 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         const std::int64_t begin = n_rows * tid / n_threads, end = n_rows * (tid + 1) / n_threads;
         for (auto i = static_cast<std::uint32_t>(begin); i < static_cast<std::uint32_t>(end); ++i) {
             row.clear();
-            const int cx = cell_of[i] % ncx, cy = cell_of[i] / ncx;
+            const int cx = column_of[i], cy = row_of[i];
+            // Neighbour cells with a compare-and-wrap: an integer division per cell used to be
+            // most of the rebuild.
             for (int dy = -1; dy <= 1; ++dy) {
                 int ny = cy + dy;
-                if (box.periodic_y) ny = (ny + ncy) % ncy;
+                if (box.periodic_y) ny += ny < 0 ? ncy : (ny >= ncy ? -ncy : 0);
                 else if (ny < 0 || ny >= ncy) continue;
                 for (int dx = -1; dx <= 1; ++dx) {
-                    const int nx = (cx + dx + ncx) % ncx;
+                    int nx = cx + dx;
+                    nx += nx < 0 ? ncx : (nx >= ncx ? -ncx : 0);
                     const auto c = static_cast<std::size_t>(ny * ncx + nx);
                     for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
                         const std::uint32_t j = cell_members[k];
@@ -148,23 +152,6 @@ void NeighborList::build_pairs_brute_force(const geometry::Box& box, const Disks
             if (norm2(box.minimum_image(disks.position[i], disks.position[j])) < reach * reach)
                 pairs.push_back({i, j});
         }
-}
-
-void NeighborList::build_incidence(std::size_t n) {
-    incidence_offset.assign(n + 1, 0);
-    for (const Pair& pr : pairs) {
-        ++incidence_offset[pr.i + 1];
-        ++incidence_offset[pr.j + 1];
-    }
-    for (std::size_t k = 1; k <= n; ++k) incidence_offset[k] += incidence_offset[k - 1];
-    incidence.resize(2 * pairs.size());
-    std::vector<std::uint32_t> fill(incidence_offset.begin(), incidence_offset.end() - 1);
-    // Filled in pair order, so every disk sees its pairs in canonical (i, j) order.
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-        const auto tag = static_cast<std::int32_t>(p + 1);
-        incidence[fill[pairs[p].i]++] = tag;
-        incidence[fill[pairs[p].j]++] = -tag;
-    }
 }
 
 bool NeighborList::stale(const geometry::Box& box, const Disks& disks,

@@ -35,7 +35,7 @@ inline constexpr std::uint32_t intruder_key = 0xffffffffu;
 /// is merged into the new list by (i, j); it is zeroed when the contact opens.
 class NeighborList {
 public:
-    /// Rebuild pairs, incidence and intruder candidates; keeps the springs of surviving pairs.
+    /// Rebuild pairs and intruder candidates; keeps the springs of surviving pairs.
     void build(const geometry::Box& box, const Disks& disks, const Intruder& intruder,
                double skin);
     /// True once some disk may have moved into range unseen: 2 max|Δr_i| > skin, or
@@ -55,8 +55,6 @@ public:
     // Plain arrays for the force kernels (read by engine/forces.cpp).
     std::vector<Pair> pairs;                    ///< sorted (i, j), i < j
     std::vector<double> pair_spring;            ///< ξ per pair                     [d]
-    std::vector<std::uint32_t> incidence_offset;  ///< CSR row starts, size n + 1
-    std::vector<std::int32_t> incidence;        ///< p + 1 (disk is i) or −(p + 1) (disk is j)
     std::vector<std::uint32_t> intruder_candidates;  ///< disks near the intruder, sorted
     std::vector<double> intruder_spring;        ///< ξ per candidate                [d]
     std::size_t rebuild_count = 0;
@@ -64,7 +62,6 @@ public:
 private:
     void build_pairs(const geometry::Box& box, const Disks& disks, double skin);
     void build_pairs_brute_force(const geometry::Box& box, const Disks& disks, double skin);
-    void build_incidence(std::size_t n);
     std::vector<Vec2> reference_position_;
     // Reused buffers (no allocation per rebuild once warm).
     std::vector<Pair> old_pairs_;

@@ -56,7 +56,7 @@ TEST(NeighborList, MatchesBruteForceSearch) {
     }
 }
 
-TEST(NeighborList, PairsAreInCanonicalOrderAndIncidenceIsComplete) {
+TEST(NeighborList, PairsAreInCanonicalOrder) {
     const geometry::Box box{30.0, 30.0, true};
     const Disks d = random_disks(box, 500, 3);
     NeighborList list;
@@ -65,8 +65,8 @@ TEST(NeighborList, PairsAreInCanonicalOrderAndIncidenceIsComplete) {
         const auto a = list.pairs[p - 1], b = list.pairs[p];
         EXPECT_TRUE(a.i < b.i || (a.i == b.i && a.j < b.j));
     }
-    EXPECT_EQ(list.incidence.size(), 2 * list.pairs.size());
-    EXPECT_EQ(list.incidence_offset.back(), list.incidence.size());
+    for (const auto& pr : list.pairs) EXPECT_LT(pr.i, pr.j);
+    EXPECT_GT(list.pairs.size(), 500u);
 }
 
 // A spring belongs to its pair (LAMMPS fix neigh/history semantics): a rebuild after the
