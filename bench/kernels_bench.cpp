@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Google Benchmark micro-benchmarks of the engine kernels on the paper's bed (N = 10^4):
-// force evaluation (pair + gather + intruder passes), disk–ellipse contact, kicks and drift,
-// neighbour-list rebuild, and one full step. Items/s are particle-steps/s.
+// force evaluation (screening + contact law + scatter + intruder), disk–ellipse contact, kicks
+// and drift (separate and fused), neighbour-list rebuild, and one full step. Items/s are
+// particle-steps/s.
 #include <benchmark/benchmark.h>
 
 #include "graindrag/contact/contact_params.hpp"
@@ -60,6 +61,14 @@ static void BM_KickDrift(benchmark::State& b) {
     b.SetItemsProcessed(b.iterations() * static_cast<std::int64_t>(s.disks.n_mobile));
 }
 BENCHMARK(BM_KickDrift);
+
+static void BM_KickDriftFused(benchmark::State& b) {
+    State s = paper_bed();
+    const auto reference = s.disks.position;
+    for (auto _ : b) benchmark::DoNotOptimize(kick_drift_disks(s.box, s.disks, 0.02, 2e-5, 1e-9, reference));
+    b.SetItemsProcessed(b.iterations() * static_cast<std::int64_t>(s.disks.n_mobile));
+}
+BENCHMARK(BM_KickDriftFused);
 
 static void BM_DiskEllipseContact(benchmark::State& b) {
     Rng rng(1);

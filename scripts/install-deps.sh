@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake git libfmt-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
           libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
-          python3-numpy python3-matplotlib python3-scipy libopenmpi-dev openmpi-bin)
+          python3-numpy python3-matplotlib python3-scipy libopenmpi-dev openmpi-bin time)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -40,3 +40,14 @@ gtest_discover_tests(graindrag_e2e_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+# Smoke test of the throughput benchmark (bench/throughput; the LAMMPS comparison needs Debian's
+# lammps, which is not a test dependency): a few steps of every configuration it measures. The
+# pass pattern is the last row of its table, so a run that stops early fails.
+add_test(NAME bench_throughput_smoke
+  COMMAND ${CMAKE_COMMAND} -E env GRAINDRAG=$<TARGET_FILE:graindrag>
+          ${PROJECT_SOURCE_DIR}/bench/throughput --steps 40 --repeats 1 --sizes 1
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
+set_tests_properties(bench_throughput_smoke PROPERTIES LABELS e2e TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "ratio paper/disk-only [0-9.]+.*\n10000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\) +[0-9.]+ +[0-9.]+ +[0-9]+"
+  FAIL_REGULAR_EXPRESSION "error|unknown option")

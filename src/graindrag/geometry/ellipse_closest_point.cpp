@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Closest point on an ellipse: D. Eberly, "Distance from a point to an ellipse, an ellipsoid, or
-// a hyperellipsoid" (Geometric Tools, 2013), robust bisection variant, 2D case.
+// a hyperellipsoid" (Geometric Tools, 2013), 2D case: bisection inside, monotone Newton outside.
 //
 // Notation (Eberly §2): the query y = (y0, y1) is reflected into the first quadrant; the closest
 // point is x = (e0² y0/(t + e0²), e1² y1/(t + e1²)) where t is the largest root of

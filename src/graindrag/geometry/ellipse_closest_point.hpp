@@ -15,7 +15,8 @@ struct ClosestPoint {
 
 /// Closest boundary point of the ellipse with semi-axes R1 ≥ R2 > 0 to `p` (body frame),
 /// for p inside or outside. Eberly, "Distance from a point to an ellipse, an ellipsoid, or a
-/// hyperellipsoid" (2013): bisection on the root of the secular function, exact to round-off;
+/// hyperellipsoid" (2013): the root of the secular function by monotone Newton iteration for p
+/// outside and by bisection inside, exact to round-off;
 /// handles the axes (including the interior segment between the evolute's cusps on the major
 /// axis) and the circle R1 = R2 (radial projection). The point keeps the quadrant of p.
 ClosestPoint closest_point_on_ellipse(double R1, double R2, Vec2 p);
