@@ -3,8 +3,8 @@
 #include "graindrag/engine/forces.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <limits>
 
 #include "graindrag/contact/contact_force.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
@@ -123,15 +123,18 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         dist2[m] = d2;
         spring[m] = xi;
         m += touch ? 1 : 0;
-        spring_of[p] = touch ? xi : 0.0;
+        // Keep or clear the spring with a bit mask: GCC compiles `touch ? xi : 0.0` into a
+        // conditional store whose branch mispredicts on every third pair or so.
+        const std::uint64_t keep = std::uint64_t{0} - static_cast<std::uint64_t>(touch);
+        spring_of[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(xi) & keep);
     }
     return m;
 }
 
 /// Disk–disk contacts of one block, chunk by chunk: screen the pairs (branch-free compaction
 /// of the touching ones; the springs of open pairs are forgotten), the contact law over the
-/// touching ones (a vector loop), then add F to disk i (accumulated while its row lasts) and −F
-/// to disk j, or to the spill list when j lies beyond the block.
+/// touching ones (a vector loop), then add F to disk i and −F to disk j, or to the spill list
+/// when j lies beyond the block.
 template <bool ReducedMass>
 void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
                 Disks& d, NeighborList& list, const BlockRange& range, ForceBlock& blk) {
@@ -160,25 +163,15 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                                  d.angular_velocity.data(), radius, d.inv_mass.data(),
                                  blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
                                  blk.torque_j.data(), blk.overlap.data());
-        constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-        std::uint32_t row = none;
-        Vec2 f_row{};
-        double tau_row = 0.0;
+        // Scatter in contact order (rows ascending). Disk i gets its row's forces by plain
+        // read-modify-write: a register accumulator per row needs a branch on "new row" that
+        // mispredicts, rows holding about one contact each.
         for (std::size_t k = 0; k < m; ++k) {
             const std::uint32_t i = blk.disk_i[k], j = blk.disk_j[k];
             spring_of[c0 + blk.touching[k]] = blk.spring[k];
-            if (i != row) {
-                if (row != none) {
-                    force[row] = f_row;
-                    torque[row] = tau_row;
-                }
-                row = i;
-                f_row = force[row];
-                tau_row = torque[row];
-            }
-            f_row.x += blk.fx[k];
-            f_row.y += blk.fy[k];
-            tau_row += blk.torque_i[k];
+            force[i].x += blk.fx[k];
+            force[i].y += blk.fy[k];
+            torque[i] += blk.torque_i[k];
             if (j < range.row_end) {
                 force[j].x -= blk.fx[k];
                 force[j].y -= blk.fy[k];
@@ -190,10 +183,6 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                 blk.max_overlap = blk.overlap[k];
                 blk.max_overlap_disk = i;
             }
-        }
-        if (row != none) {
-            force[row] = f_row;
-            torque[row] = tau_row;
         }
         blk.n_contacts += m;
     }
