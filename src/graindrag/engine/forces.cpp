@@ -6,6 +6,10 @@
 #include <bit>
 #include <cmath>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include "graindrag/contact/contact_force.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
 
@@ -92,10 +96,24 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
     }
 }
 
+/// |r_ij|² rounded the same way in the vector and the scalar screening: which pairs each of them
+/// handles depends on where the chunks start, i.e. on the list, and a restart must not see the
+/// difference. With FMA hardware both use fma(x, x, y²); without it (the portable build) there
+/// is only the scalar loop.
+inline double distance2(Vec2 r) {
+#if defined(__FMA__)
+    return std::fma(r.x, r.x, r.y * r.y);
+#else
+    return r.x * r.x + r.y * r.y;
+#endif
+}
+
 /// Screen the candidate pairs [c0, c1): gather the touching ones by a branch-free compaction
 /// into contiguous arrays for the contact law (pair offset q = p − c0, disks, r_ij, |r_ij|²,
-/// spring), and forget the springs of the open ones. Deliberately scalar: the loop-carried
-/// count keeps the compiler from turning it into a gather loop, which measured 1.6× slower.
+/// spring), and forget the springs of the open ones. With AVX-512: eight pairs per iteration,
+/// compress-stores for the compaction (1.1–1.2× faster per step than the scalar loop, which
+/// remains for the tail and for other CPUs; the compiler's own gather loop without compress
+/// measured 1.6× slower than scalar).
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
                          const double* __restrict radius, double* __restrict spring_of,
@@ -103,23 +121,64 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     std::uint32_t* __restrict touching = out.touching.data();
     std::uint32_t* __restrict disk_i = out.disk_i.data();
     std::uint32_t* __restrict disk_j = out.disk_j.data();
-    double* __restrict dx = out.contact_dx.data();
-    double* __restrict dy = out.contact_dy.data();
+    double* __restrict dx_out = out.contact_dx.data();
+    double* __restrict dy_out = out.contact_dy.data();
     double* __restrict dist2 = out.contact_dist2.data();
     double* __restrict spring = out.spring.data();
     std::size_t m = 0;
-    for (std::size_t p = c0; p < c1; ++p) {
+    std::size_t p = c0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    {
+        // Eight pairs at a time: gathers of x, y, r, the minimum image by masked adds, and a
+        // compress-store of the touching lanes; bit for bit the arithmetic of the scalar loop.
+        static_assert(sizeof(Pair) == 8 && sizeof(Vec2) == 16);
+        const double* xy = &position[0].x;
+        const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
+        const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
+        const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
+        const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        for (; p + 8 <= c1; p += 8) {
+            const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
+            const __m256i vi = _mm512_cvtepi64_epi32(ij);
+            const __m256i vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
+            const __m256i vi2 = _mm256_slli_epi32(vi, 1), vj2 = _mm256_slli_epi32(vj, 1);
+            __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(vi2, xy, 8), _mm512_i32gather_pd(vj2, xy, 8));
+            __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(vi2, xy + 1, 8), _mm512_i32gather_pd(vj2, xy + 1, 8));
+            dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
+            dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
+            if (box.periodic_y) {
+                dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ), dy, ly);
+                dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ), dy, ly);
+            }
+            const __m512d sum_r = _mm512_add_pd(_mm512_i32gather_pd(vi, radius, 8), _mm512_i32gather_pd(vj, radius, 8));
+            const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
+            const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(sum_r, sum_r), _CMP_LT_OQ);
+            const __m512d xi = _mm512_loadu_pd(spring_of + p);
+            _mm512_storeu_pd(spring_of + p, _mm512_maskz_mov_pd(touch, xi));
+            const __m256i q = _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(p - c0)));
+            _mm256_mask_compressstoreu_epi32(touching + m, touch, q);
+            _mm256_mask_compressstoreu_epi32(disk_i + m, touch, vi);
+            _mm256_mask_compressstoreu_epi32(disk_j + m, touch, vj);
+            _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
+            _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
+            _mm512_mask_compressstoreu_pd(dist2 + m, touch, d2);
+            _mm512_mask_compressstoreu_pd(spring + m, touch, xi);
+            m += static_cast<std::size_t>(__builtin_popcount(touch));
+        }
+    }
+#endif
+    for (; p < c1; ++p) {
         const Pair pr = pairs[p];
         const Vec2 r_ij = box.minimum_image_wrapped(position[pr.i], position[pr.j]);
         const double sum_r = radius[pr.i] + radius[pr.j];
-        const double d2 = norm2(r_ij);
+        const double d2 = distance2(r_ij);
         const bool touch = d2 < sum_r * sum_r;
         const double xi = spring_of[p];
         touching[m] = static_cast<std::uint32_t>(p - c0);
         disk_i[m] = pr.i;
         disk_j[m] = pr.j;
-        dx[m] = r_ij.x;
-        dy[m] = r_ij.y;
+        dx_out[m] = r_ij.x;
+        dy_out[m] = r_ij.y;
         dist2[m] = d2;
         spring[m] = xi;
         m += touch ? 1 : 0;

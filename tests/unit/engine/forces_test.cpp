@@ -6,7 +6,10 @@
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/forces.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
+#include "graindrag/engine/simulation.hpp"
 #include "graindrag/engine/system_builder.hpp"
+
+#include <algorithm>
 
 using namespace graindrag;
 using namespace graindrag::engine;
@@ -121,4 +124,56 @@ TEST(Forces, CentreInsideIntruderIsReported) {
     ForceScratch scratch;
     const auto stats = compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
     EXPECT_EQ(stats.inside_intruder, 0);
+}
+
+// Which candidate pairs the vectorised screening handles and which fall to its scalar tail
+// (the last pairs of a block, when their number is not a multiple of the vector width) depends
+// on where the chunks start, i.e. on the list. Shifting every pair by 1…7 places (extra open
+// pairs at the front) moves the last pairs between the two paths: every force must stay
+// bit-identical.
+TEST(Forces, ResultDoesNotDependOnChunkAlignment) {
+    SystemParams sys{.n_grains = 3000};
+    State s = build_packed_state(sys, IntruderParams{.present = false}, PackingParams{.seed = 5, .velocity_spread = 0.02});
+    auto params = support::paper_params();
+    Simulation warm(params, s);
+    warm.run(50);  // contacts with springs and relative velocities
+    const State a0 = warm.checkpoint_state();
+    NeighborList list_a;
+    list_a.build(a0.box, a0.disks, a0.intruder, 0.3);
+    list_a.set_springs(a0.springs);
+    State a = a0;
+    ForceScratch scratch_a;
+    const auto stats_a = compute_forces(params, a.box, a.disks, a.intruder, list_a, scratch_a);
+    ASSERT_GT(stats_a.n_contacts, 1000u);
+    // The last 8 pairs must include contacts, or the test would not see the tail.
+    int tail_contacts = 0;
+    for (std::size_t p = list_a.pairs.size() - 8; p < list_a.pairs.size(); ++p) {
+        const Pair pr = list_a.pairs[p];
+        tail_contacts += norm(a0.box.minimum_image(a0.disks.position[pr.i], a0.disks.position[pr.j])) <
+                         a0.disks.radius[pr.i] + a0.disks.radius[pr.j];
+    }
+    ASSERT_GE(tail_contacts, 2);
+    for (int extra = 1; extra <= 7; ++extra) {
+        NeighborList list_b;
+        list_b.build(a0.box, a0.disks, a0.intruder, 0.3);
+        list_b.set_springs(a0.springs);
+        for (int e = 0; e < extra; ++e) {  // open pairs (0, j), largest j first, in canonical order
+            std::uint32_t j = static_cast<std::uint32_t>(a0.disks.n_mobile - 1);
+            while (std::any_of(list_b.pairs.begin(), list_b.pairs.end(),
+                               [&](const Pair& p) { return p.i == 0 && p.j == j; }))
+                --j;
+            const auto at = std::find_if(list_b.pairs.begin(), list_b.pairs.end(),
+                                         [&](const Pair& p) { return p.i > 0 || p.j > j; });
+            const auto offset = at - list_b.pairs.begin();
+            list_b.pairs.insert(at, Pair{0, j});
+            list_b.pair_spring.insert(list_b.pair_spring.begin() + offset, 0.0);
+        }
+        State b = a0;
+        ForceScratch scratch_b;
+        compute_forces(params, b.box, b.disks, b.intruder, list_b, scratch_b);
+        for (std::size_t i = 0; i < a.disks.size(); ++i) {
+            ASSERT_EQ(a.disks.force[i], b.disks.force[i]) << "disk " << i << ", shift " << extra;
+            ASSERT_EQ(a.disks.torque[i], b.disks.torque[i]) << "disk " << i << ", shift " << extra;
+        }
+    }
 }
