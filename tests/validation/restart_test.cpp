@@ -65,6 +65,17 @@ TEST(Restart, ResumedRunIsBitIdentical) {
     expect_identical(straight.state(), resumed.state());
 }
 
+// run(n) fuses each closing half kick into the next step's opening kick and drift; it must give
+// exactly the n × step() trajectory (walls, basal friction, intruder, rebuilds included).
+TEST(Determinism, RunOfNStepsEqualsNSingleSteps) {
+    const State start = small_bed();
+    Simulation fused(model(), start), single(model(), start);
+    fused.run(700);
+    for (int s = 0; s < 700; ++s) single.step();
+    ASSERT_GT(fused.neighbor_list().rebuild_count, 2u);
+    expect_identical(fused.state(), single.state());
+}
+
 #ifdef GRAINDRAG_OPENMP
 // No atomics or order-dependent reductions in the force path: 1 and 2 threads agree bit for bit.
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalTrajectories) {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `graindrag run`: prepare or resume a state, run it, write the run directory (app layer).
 #include <csignal>
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -202,7 +204,17 @@ int run_command(const RunOptions& opt) {
                                    "`graindrag run --resume {}`\n", sim.state().step, dir.root.string());
                 return 130;
             }
-            sim.step();
+            // Advance to the next output step in one call (Simulation::run fuses the kicks of
+            // consecutive steps), at most 64 steps so that Ctrl-C and progress stay prompt.
+            const std::uint64_t now = sim.state().step;
+            const auto until_multiple = [now](std::uint64_t every) {
+                return every > 0 ? every - now % every : std::numeric_limits<std::uint64_t>::max();
+            };
+            const std::uint64_t chunk = std::min({cfg.steps - now, std::uint64_t{64},
+                                                  until_multiple(out.timeseries_every),
+                                                  until_multiple(out.snapshot_every),
+                                                  until_multiple(out.checkpoint_every)});
+            sim.run(chunk);
             const std::uint64_t s = sim.state().step;
             if (s % out.timeseries_every == 0) {
                 sim.check_finite();

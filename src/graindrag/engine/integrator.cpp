@@ -51,6 +51,8 @@ namespace {
 
 /// The fused kick-drift over disks [begin, end): a plain function of restrict pointers, so that
 /// the compiler knows the arrays do not overlap and vectorises without run-time alias checks.
+/// `Kicks` = 2 applies the closing half kick of the previous step first (the same forces).
+template <int Kicks>
 double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry::Box box,
                         double h, double mu_b_g, double dt, Vec2* __restrict position,
                         Vec2* __restrict velocity, double* __restrict angle,
@@ -62,8 +64,12 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
     // numeric order, and an integer max vectorises where a floating-point one (NaN rules) does not.
     std::int64_t max_d2_bits = 0;
     for (std::ptrdiff_t i = begin; i < end; ++i) {
-        const Vec2 v = contact::apply_basal_friction(velocity[i] + (h * inv_mass[i]) * force[i], mu_b_g, h);
-        const double w = omega[i] + h * inv_inertia[i] * torque[i];
+        Vec2 v = velocity[i];
+        double w = omega[i];
+        for (int kick = 0; kick < Kicks; ++kick) {
+            v = contact::apply_basal_friction(v + (h * inv_mass[i]) * force[i], mu_b_g, h);
+            w = w + h * inv_inertia[i] * torque[i];
+        }
         velocity[i].x = v.x;  // component stores: GCC 12 does not vectorise struct stores
         velocity[i].y = v.y;
         omega[i] = w;
@@ -80,8 +86,9 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
 }  // namespace
 
 double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
-                        double dt, const std::vector<Vec2>& reference) {
+                        double dt, const std::vector<Vec2>& reference, bool closing_kick_first) {
     if (!disks.external_force.empty() || reference.size() < disks.n_mobile) {  // rare paths
+        if (closing_kick_first) kick_disks(disks, h, mu_b_g);
         kick_disks(disks, h, mu_b_g);
         return drift_disks(box, disks, dt, reference);
     }
@@ -96,7 +103,8 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
         begin = n * tid / n_threads;
         end = n * (tid + 1) / n_threads;
 #endif
-        max_d2 = kick_drift_range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
+        const auto range = closing_kick_first ? kick_drift_range<2> : kick_drift_range<1>;
+        max_d2 = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
                                   disks.velocity.data(), disks.angle.data(),
                                   disks.angular_velocity.data(), disks.image_x.data(),
                                   disks.force.data(), disks.torque.data(), disks.inv_mass.data(),

@@ -42,21 +42,32 @@ void Simulation::evaluate_forces() {
             state_.step, stats_.max_overlap, stats_.max_overlap_disk, params_.max_overlap));
 }
 
-void Simulation::step() {
+void Simulation::step() { run(1); }
+
+void Simulation::run(std::uint64_t n_steps) {
+    // Velocity Verlet, with the closing half kick of each step but the last fused into the
+    // next step's opening kick and drift (one pass over the disks instead of two; the same
+    // arithmetic, so run(n) and n × step() agree bit for bit).
     const double dt = params_.dt, h = 0.5 * dt;
     const double mu_b_g = params_.basal_mu * params_.gravity;
     Disks& d = state_.disks;
-    kick_intruder(state_.intruder, h);
-    const double max_displacement2 =
-        kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions());
-    drift_intruder(state_.intruder, dt);
-    state_.step += 1;
-    state_.time += dt;
-    if (list_.stale(max_displacement2, d, state_.intruder))
-        list_.build(state_.box, d, state_.intruder, params_.skin);
-    evaluate_forces();
-    kick_disks(d, h, mu_b_g);
-    kick_intruder(state_.intruder, h);
+    for (std::uint64_t s = 0; s < n_steps; ++s) {
+        const bool fused = s > 0;
+        if (fused) kick_intruder(state_.intruder, h);  // the closing kick of step s − 1
+        kick_intruder(state_.intruder, h);
+        const double max_displacement2 =
+            kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions(), fused);
+        drift_intruder(state_.intruder, dt);
+        state_.step += 1;
+        state_.time += dt;
+        if (list_.stale(max_displacement2, d, state_.intruder))
+            list_.build(state_.box, d, state_.intruder, params_.skin);
+        evaluate_forces();  // throws with the state at the end of this step's force evaluation
+    }
+    if (n_steps > 0) {
+        kick_disks(d, h, mu_b_g);
+        kick_intruder(state_.intruder, h);
+    }
 }
 
 void Simulation::check_finite() const {

@@ -30,9 +30,8 @@ public:
     /// above params.max_overlap, naming the step and the disk; the state is then not advanced
     /// further and must not be checkpointed.
     void step();
-    void run(std::uint64_t n_steps) {
-        for (std::uint64_t s = 0; s < n_steps; ++s) step();
-    }
+    /// n steps; faster than n × step() (one pass over the disks per step fewer), same result.
+    void run(std::uint64_t n_steps);
     /// Throws SimulationError if any position, velocity or ω is not finite (O(N)).
     void check_finite() const;
 
