@@ -99,6 +99,10 @@ void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simu
     rec.manifest["steps_per_s"] = wall > 0 ? static_cast<double>(steps_done) / wall : 0.0;
     rec.manifest["particle_steps_per_s"] =
         wall > 0 ? static_cast<double>(steps_done) * static_cast<double>(sim.state().disks.n_mobile) / wall : 0.0;
+    const auto n_disks = static_cast<double>(std::max<std::size_t>(sim.state().disks.size(), 1));
+    rec.manifest["memory_bytes_per_grain"] = static_cast<double>(sim.memory_bytes()) / n_disks;
+    rec.manifest["contacts_per_grain"] =
+        static_cast<double>(sim.last_force_stats().n_contacts) / n_disks;
     write_json(dir.manifest(), rec.manifest);
 }
 

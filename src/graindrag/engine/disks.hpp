@@ -9,6 +9,12 @@
 
 namespace graindrag::engine {
 
+/// Heap bytes held by a vector (its capacity, not its size).
+template <class T>
+std::size_t heap_bytes(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
 /// All disks of the bed. Index i names the same disk in every array. The first `n_mobile`
 /// disks move; the rest are fixed grains (the bumpy walls) with inv_mass = inv_inertia = 0.
 struct Disks {
@@ -29,6 +35,19 @@ struct Disks {
     std::vector<double> external_torque;   ///<                                         [k_n d²]
 
     [[nodiscard]] std::size_t size() const { return position.size(); }
+    /// Release the spare capacity left by `add` (push_back doubles).
+    void shrink_to_fit() {
+        position.shrink_to_fit(); image_x.shrink_to_fit(); velocity.shrink_to_fit();
+        angle.shrink_to_fit(); angular_velocity.shrink_to_fit(); force.shrink_to_fit();
+        torque.shrink_to_fit(); radius.shrink_to_fit(); inv_mass.shrink_to_fit();
+        inv_inertia.shrink_to_fit(); external_force.shrink_to_fit(); external_torque.shrink_to_fit();
+    }
+    [[nodiscard]] std::size_t memory_bytes() const {
+        return heap_bytes(position) + heap_bytes(image_x) + heap_bytes(velocity) +
+               heap_bytes(angle) + heap_bytes(angular_velocity) + heap_bytes(force) +
+               heap_bytes(torque) + heap_bytes(radius) + heap_bytes(inv_mass) +
+               heap_bytes(inv_inertia) + heap_bytes(external_force) + heap_bytes(external_torque);
+    }
     [[nodiscard]] bool is_fixed(std::size_t i) const { return i >= n_mobile; }
 
     /// Append a disk of diameter `diameter` [d]; mass ∝ area (same material), I = m d²/8.

@@ -9,6 +9,11 @@
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
+// GCC 12 warns "may be used uninitialized" inside its own AVX-512 headers (the undefined
+// pass-through operand of _mm512_cvtepi64_epi32 and _mm512_srli_epi64): a known false positive.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include "graindrag/contact/contact_force.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
@@ -284,6 +289,16 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 }
 
 }  // namespace
+
+std::size_t ForceScratch::memory_bytes() const {
+    std::size_t bytes = heap_bytes(blocks) + heap_bytes(intruder_force) + heap_bytes(intruder_torque);
+    for (const ForceBlock& b : blocks)
+        bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
+                 heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
+                 heap_bytes(b.spring) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
+                 heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled);
+    return bytes;
+}
 
 std::size_t force_block_count(std::size_t n_mobile) {
     // A power of two (so 2 and 4 threads split it evenly) with at least 2048 rows per block

@@ -53,6 +53,7 @@ struct ForceScratch {
     std::vector<ForceBlock> blocks;
     std::vector<Vec2> intruder_force;     ///< on candidate disk from the intruder
     std::vector<double> intruder_torque;  ///< on the candidate disk
+    [[nodiscard]] std::size_t memory_bytes() const;
 };
 
 /// Rows (first disk of a pair) per block: the mobile disks are cut into a fixed number of

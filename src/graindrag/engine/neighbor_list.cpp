@@ -63,6 +63,18 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     skin_ = skin;
     built_ = true;
     ++rebuild_count;
+    // The previous lists and the per-thread rows are needed only during a build: give their
+    // memory back (about 60 bytes per grain; allocating them again costs far less than a build).
+    for (auto* v : {&old_pairs_}) std::vector<Pair>().swap(*v);
+    std::vector<double>().swap(old_springs_);
+    std::vector<std::uint32_t>().swap(old_candidates_);
+    std::vector<std::vector<Pair>>().swap(thread_pairs_);
+}
+
+std::size_t NeighborList::memory_bytes() const {
+    return heap_bytes(pairs) + heap_bytes(pair_spring) + heap_bytes(intruder_candidates) +
+           heap_bytes(intruder_spring) + heap_bytes(reference_position_) + heap_bytes(old_pairs_) +
+           heap_bytes(old_springs_) + heap_bytes(old_candidates_);
 }
 
 void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, double skin) {
@@ -138,6 +150,9 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         }
     }
     pairs.clear();
+    std::size_t total = 0;
+    for (const auto& local : thread_pairs_) total += local.size();
+    pairs.reserve(total);  // exactly: the list is the largest array of a run
     for (const auto& local : thread_pairs_) pairs.insert(pairs.end(), local.begin(), local.end());
 }
 

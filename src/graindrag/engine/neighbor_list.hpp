@@ -47,6 +47,8 @@ public:
     /// Disk positions at the last build (the reference of the rebuild criterion).
     [[nodiscard]] const std::vector<Vec2>& reference_positions() const { return reference_position_; }
     [[nodiscard]] bool built() const { return built_; }
+    /// Heap bytes held between rebuilds (the build's work space is released after each build).
+    [[nodiscard]] std::size_t memory_bytes() const;
 
     /// Contact history (non-zero springs only), sorted; and its inverse for a restart.
     [[nodiscard]] std::vector<SpringRecord> springs() const;

@@ -15,6 +15,7 @@ namespace graindrag::engine {
 Simulation::Simulation(const EngineParams& params, State state)
     : params_(params), state_(std::move(state)) {
     params_.contact.validate();
+    state_.disks.shrink_to_fit();
     if (!(params_.dt > 0.0) || !std::isfinite(params_.dt))
         throw ConfigError(fmt::format("time.dt = {}: must be > 0", params_.dt));
     list_.build(state_.box, state_.disks, state_.intruder, params_.skin);

@@ -42,6 +42,11 @@ public:
     [[nodiscard]] const EngineParams& params() const { return params_; }
     [[nodiscard]] const NeighborList& neighbor_list() const { return list_; }
     [[nodiscard]] const ForceStats& last_force_stats() const { return stats_; }
+    /// Heap bytes the time loop holds: disk state, neighbour list with springs and rebuild
+    /// reference, force work space (what `memory_bytes_per_grain` in the manifest reports).
+    [[nodiscard]] std::size_t memory_bytes() const {
+        return state_.disks.memory_bytes() + list_.memory_bytes() + scratch_.memory_bytes();
+    }
 
 private:
     void evaluate_forces();
