@@ -79,7 +79,11 @@ TEST(Determinism, RunOfNStepsEqualsNSingleSteps) {
 #ifdef GRAINDRAG_OPENMP
 // No atomics or order-dependent reductions in the force path: 1 and 2 threads agree bit for bit.
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalTrajectories) {
-    const State start = small_bed();
+    // Above min_disks_for_threads, so that the passes really run on two threads.
+    const State start = build_packed_state(SystemParams{.n_grains = 2400},
+                                           IntruderParams{.angle = 0.3, .drag_force = 0.1},
+                                           PackingParams{.seed = 9, .velocity_spread = 0.01});
+    ASSERT_GE(start.disks.size(), min_disks_for_threads);
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
     Simulation one(model(), start);
@@ -88,6 +92,7 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalTrajectories) {
     Simulation two(model(), start);
     two.run(1500);
     omp_set_num_threads(saved);
+    ASSERT_GT(one.neighbor_list().rebuild_count, 2u) << "the test should cross rebuilds";
     expect_identical(one.state(), two.state());
 }
 

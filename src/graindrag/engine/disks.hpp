@@ -9,6 +9,11 @@
 
 namespace graindrag::engine {
 
+/// Below this many disks the engine's passes run on one thread: an OpenMP fork-join costs
+/// microseconds (far more with more threads than free cores), more than the work of a small
+/// bed. Results are the same either way (every sum has a fixed order).
+inline constexpr std::size_t min_disks_for_threads = 2048;
+
 /// Heap bytes held by a vector (its capacity, not its size).
 template <class T>
 std::size_t heap_bytes(const std::vector<T>& v) {

@@ -317,7 +317,7 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
     const auto n_signed = static_cast<std::ptrdiff_t>(n);
     const auto blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
 
-#pragma omp parallel
+#pragma omp parallel if (n >= min_disks_for_threads)
     {
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < n_signed; ++i) {

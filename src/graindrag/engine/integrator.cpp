@@ -17,7 +17,7 @@ namespace graindrag::engine {
 void kick_disks(Disks& disks, double h, double mu_b_g) {
     const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
     if (!disks.external_force.empty()) {  // optional load: added before the friction update
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (disks.size() >= min_disks_for_threads)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const Vec2 trial = disks.velocity[i] + (h * disks.inv_mass[i]) * (disks.force[i] + disks.external_force[i]);
             disks.velocity[i] = contact::apply_basal_friction(trial, mu_b_g, h);
@@ -25,7 +25,7 @@ void kick_disks(Disks& disks, double h, double mu_b_g) {
         }
         return;
     }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (disks.size() >= min_disks_for_threads)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const Vec2 trial = disks.velocity[i] + (h * disks.inv_mass[i]) * disks.force[i];
         disks.velocity[i] = contact::apply_basal_friction(trial, mu_b_g, h);
@@ -37,7 +37,7 @@ double drift_disks(const geometry::Box& box, Disks& disks, double dt, const std:
     const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
     const bool track = reference.size() >= disks.n_mobile && n > 0;
     double max_d2 = 0.0;  // an exact max: the same for any thread count
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (disks.size() >= min_disks_for_threads)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         disks.position[i] += dt * disks.velocity[i];
         disks.image_x[i] += box.wrap_once(disks.position[i]);
@@ -94,7 +94,7 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
     }
     const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
     double max_d2 = 0.0;  // an exact max: the same for any thread count
-#pragma omp parallel reduction(max : max_d2)
+#pragma omp parallel reduction(max : max_d2) if (disks.size() >= min_disks_for_threads)
     {
         std::ptrdiff_t begin = 0, end = n;
 #ifdef GRAINDRAG_OPENMP

@@ -90,27 +90,36 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     const double cell_x = box.length_x / ncx, cell_y = y_range / ncy;
     const double y0 = box.periodic_y ? -0.5 * box.length_y : -0.5 * box.length_y - y_margin;
     const std::size_t n = disks.size();
-    std::vector<int> cell_of(n), column_of(n), row_of(n);
+    const double inv_cell_x = 1.0 / cell_x, inv_cell_y = 1.0 / cell_y;
+    std::vector<int> cell_of(n);
     std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(ncx * ncy) + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 p = disks.position[i];
-        const int cx = std::clamp(static_cast<int>((p.x + 0.5 * box.length_x) / cell_x), 0, ncx - 1);
-        const int cy = std::clamp(static_cast<int>((p.y - y0) / cell_y), 0, ncy - 1);
-        column_of[i] = cx;
-        row_of[i] = cy;
+        const int cx = std::clamp(static_cast<int>((p.x + 0.5 * box.length_x) * inv_cell_x), 0, ncx - 1);
+        const int cy = std::clamp(static_cast<int>((p.y - y0) * inv_cell_y), 0, ncy - 1);
         cell_of[i] = cy * ncx + cx;
         ++cell_start[static_cast<std::size_t>(cell_of[i]) + 1];
     }
     for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+    // Members of each cell in increasing index, with their position and radius copied in cell
+    // order, so that the stencil loops read contiguous memory.
     std::vector<std::uint32_t> cell_members(n);
+    std::vector<Vec2> cell_position(n);
+    std::vector<double> cell_radius(n);
     {
         auto fill = cell_start;
-        for (std::uint32_t i = 0; i < n; ++i) cell_members[fill[static_cast<std::size_t>(cell_of[i])]++] = i;
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const std::uint32_t k = fill[static_cast<std::size_t>(cell_of[i])]++;
+            cell_members[k] = i;
+            cell_position[k] = disks.position[i];
+            cell_radius[k] = disks.radius[i];
+        }
     }
     // Rows i are independent: each thread builds the rows of one contiguous range of i, and the
     // ranges are concatenated in order, so the list is canonical for any thread count.
     const auto n_rows = static_cast<std::int64_t>(n);
-#pragma omp parallel
+    const std::uint32_t n_mobile = static_cast<std::uint32_t>(disks.n_mobile);
+#pragma omp parallel if (n >= min_disks_for_threads)
     {
         int tid = 0, n_threads = 1;
 #ifdef GRAINDRAG_OPENMP
@@ -121,13 +130,15 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         thread_pairs_.resize(static_cast<std::size_t>(n_threads));
         auto& local = thread_pairs_[static_cast<std::size_t>(tid)];
         local.clear();
+        local.reserve(static_cast<std::size_t>(4 * (n_rows / n_threads + 1)));
         std::vector<std::uint32_t> row;
         const std::int64_t begin = n_rows * tid / n_threads, end = n_rows * (tid + 1) / n_threads;
         for (auto i = static_cast<std::uint32_t>(begin); i < static_cast<std::uint32_t>(end); ++i) {
+            if (i >= n_mobile) break;  // fixed grains come last and pair only with mobile ones (j > i)
             row.clear();
-            const int cx = column_of[i], cy = row_of[i];
-            // Neighbour cells with a compare-and-wrap: an integer division per cell used to be
-            // most of the rebuild.
+            const int cx = cell_of[i] % ncx, cy = cell_of[i] / ncx;
+            const Vec2 r_i = disks.position[i];
+            const double r_i_radius = disks.radius[i];
             for (int dy = -1; dy <= 1; ++dy) {
                 int ny = cy + dy;
                 if (box.periodic_y) ny += ny < 0 ? ncy : (ny >= ncy ? -ncy : 0);
@@ -138,14 +149,15 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
                     const auto c = static_cast<std::size_t>(ny * ncx + nx);
                     for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
                         const std::uint32_t j = cell_members[k];
-                        if (j <= i || (disks.is_fixed(i) && disks.is_fixed(j))) continue;
-                        const double reach = disks.radius[i] + disks.radius[j] + skin;
-                        if (norm2(box.minimum_image_wrapped(disks.position[i], disks.position[j])) < reach * reach)
+                        const double reach = r_i_radius + cell_radius[k] + skin;
+                        if (j > i && norm2(box.minimum_image_wrapped(r_i, cell_position[k])) < reach * reach)
                             row.push_back(j);
                     }
                 }
             }
-            std::sort(row.begin(), row.end());  // canonical order (see header)
+            // Canonical order (see header); rows hold a few entries, so insertion sort.
+            for (std::size_t a = 1; a < row.size(); ++a)
+                for (std::size_t b = a; b > 0 && row[b - 1] > row[b]; --b) std::swap(row[b - 1], row[b]);
             for (std::uint32_t j : row) local.push_back({i, j});
         }
     }
