@@ -63,18 +63,19 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     skin_ = skin;
     built_ = true;
     ++rebuild_count;
-    // The previous lists and the per-thread rows are needed only during a build: give their
-    // memory back (about 60 bytes per grain; allocating them again costs far less than a build).
-    for (auto* v : {&old_pairs_}) std::vector<Pair>().swap(*v);
-    std::vector<double>().swap(old_springs_);
-    std::vector<std::uint32_t>().swap(old_candidates_);
-    std::vector<std::vector<Pair>>().swap(thread_pairs_);
+    // The work space of a build (previous lists, per-thread rows, cell arrays) is kept for the
+    // next one: fresh memory would be page-faulted in again at every build, which in a virtual
+    // machine cost more than the build itself.
 }
 
 std::size_t NeighborList::memory_bytes() const {
-    return heap_bytes(pairs) + heap_bytes(pair_spring) + heap_bytes(intruder_candidates) +
-           heap_bytes(intruder_spring) + heap_bytes(reference_position_) + heap_bytes(old_pairs_) +
-           heap_bytes(old_springs_) + heap_bytes(old_candidates_);
+    std::size_t bytes = heap_bytes(pairs) + heap_bytes(pair_spring) + heap_bytes(intruder_candidates) +
+                        heap_bytes(intruder_spring) + heap_bytes(reference_position_) +
+                        heap_bytes(old_pairs_) + heap_bytes(old_springs_) + heap_bytes(old_candidates_) +
+                        heap_bytes(cell_of_) + heap_bytes(cell_start_) + heap_bytes(cell_members_) +
+                        heap_bytes(cell_position_) + heap_bytes(cell_radius_) + heap_bytes(thread_pairs_);
+    for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows);
+    return bytes;
 }
 
 void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, double skin) {
@@ -91,8 +92,10 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     const double y0 = box.periodic_y ? -0.5 * box.length_y : -0.5 * box.length_y - y_margin;
     const std::size_t n = disks.size();
     const double inv_cell_x = 1.0 / cell_x, inv_cell_y = 1.0 / cell_y;
-    std::vector<int> cell_of(n);
-    std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(ncx * ncy) + 1, 0);
+    auto& cell_of = cell_of_;
+    auto& cell_start = cell_start_;
+    cell_of.resize(n);
+    cell_start.assign(static_cast<std::size_t>(ncx * ncy) + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 p = disks.position[i];
         const int cx = std::clamp(static_cast<int>((p.x + 0.5 * box.length_x) * inv_cell_x), 0, ncx - 1);
@@ -103,9 +106,12 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
     // Members of each cell in increasing index, with their position and radius copied in cell
     // order, so that the stencil loops read contiguous memory.
-    std::vector<std::uint32_t> cell_members(n);
-    std::vector<Vec2> cell_position(n);
-    std::vector<double> cell_radius(n);
+    auto& cell_members = cell_members_;
+    auto& cell_position = cell_position_;
+    auto& cell_radius = cell_radius_;
+    cell_members.resize(n);
+    cell_position.resize(n);
+    cell_radius.resize(n);
     {
         auto fill = cell_start;
         for (std::uint32_t i = 0; i < n; ++i) {
@@ -130,15 +136,17 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         thread_pairs_.resize(static_cast<std::size_t>(n_threads));
         auto& local = thread_pairs_[static_cast<std::size_t>(tid)];
         local.clear();
-        local.reserve(static_cast<std::size_t>(4 * (n_rows / n_threads + 1)));
         std::vector<std::uint32_t> row;
         const std::int64_t begin = n_rows * tid / n_threads, end = n_rows * (tid + 1) / n_threads;
         for (auto i = static_cast<std::uint32_t>(begin); i < static_cast<std::uint32_t>(end); ++i) {
             if (i >= n_mobile) break;  // fixed grains come last and pair only with mobile ones (j > i)
-            row.clear();
             const int cx = cell_of[i] % ncx, cy = cell_of[i] / ncx;
             const Vec2 r_i = disks.position[i];
             const double r_i_radius = disks.radius[i];
+            // The nine stencil cells; the candidates are then kept branch-free (whether a
+            // candidate is in range is a coin flip for the branch predictor).
+            std::size_t cells[9];
+            std::size_t n_cells = 0, n_candidates = 0;
             for (int dy = -1; dy <= 1; ++dy) {
                 int ny = cy + dy;
                 if (box.periodic_y) ny += ny < 0 ? ncy : (ny >= ncy ? -ncy : 0);
@@ -147,18 +155,27 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
                     int nx = cx + dx;
                     nx += nx < 0 ? ncx : (nx >= ncx ? -ncx : 0);
                     const auto c = static_cast<std::size_t>(ny * ncx + nx);
-                    for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-                        const std::uint32_t j = cell_members[k];
-                        const double reach = r_i_radius + cell_radius[k] + skin;
-                        if (j > i && norm2(box.minimum_image_wrapped(r_i, cell_position[k])) < reach * reach)
-                            row.push_back(j);
-                    }
+                    cells[n_cells++] = c;
+                    n_candidates += cell_start[c + 1] - cell_start[c];
+                }
+            }
+            if (row.size() < n_candidates) row.resize(n_candidates);
+            std::size_t m = 0;
+            for (std::size_t a = 0; a < n_cells; ++a) {
+                const std::size_t c = cells[a];
+                for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+                    const std::uint32_t j = cell_members[k];
+                    const double reach = r_i_radius + cell_radius[k] + skin;
+                    const bool keep =
+                        (j > i) & (norm2(box.minimum_image_wrapped(r_i, cell_position[k])) < reach * reach);
+                    row[m] = j;
+                    m += keep ? 1 : 0;
                 }
             }
             // Canonical order (see header); rows hold a few entries, so insertion sort.
-            for (std::size_t a = 1; a < row.size(); ++a)
+            for (std::size_t a = 1; a < m; ++a)
                 for (std::size_t b = a; b > 0 && row[b - 1] > row[b]; --b) std::swap(row[b - 1], row[b]);
-            for (std::uint32_t j : row) local.push_back({i, j});
+            for (std::size_t a = 0; a < m; ++a) local.push_back({i, row[a]});
         }
     }
     pairs.clear();

@@ -47,7 +47,7 @@ public:
     /// Disk positions at the last build (the reference of the rebuild criterion).
     [[nodiscard]] const std::vector<Vec2>& reference_positions() const { return reference_position_; }
     [[nodiscard]] bool built() const { return built_; }
-    /// Heap bytes held between rebuilds (the build's work space is released after each build).
+    /// Heap bytes held, including the work space kept for the next build.
     [[nodiscard]] std::size_t memory_bytes() const;
 
     /// Contact history (non-zero springs only), sorted; and its inverse for a restart.
@@ -70,6 +70,10 @@ private:
     std::vector<double> old_springs_;
     std::vector<std::uint32_t> old_candidates_;
     std::vector<std::vector<Pair>> thread_pairs_;
+    std::vector<int> cell_of_;
+    std::vector<std::uint32_t> cell_start_, cell_members_;
+    std::vector<Vec2> cell_position_;
+    std::vector<double> cell_radius_;
     Vec2 reference_intruder_{};
     double skin_ = 0.0;
     bool built_ = false;
