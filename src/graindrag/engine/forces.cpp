@@ -195,6 +195,47 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     return m;
 }
 
+/// Scatter the m contacts of a chunk in contact order (rows ascending): F to disk i, −F to
+/// disk j when j < row_end, else onto the block's spill list; the new springs back into the
+/// list; the block's largest overlap. Disk i gets its row's forces by plain read-modify-write:
+/// a register accumulator per row needs a branch on "new row" that mispredicts, rows holding
+/// about one contact each. Restrict pointers so that the chunk arrays' addresses stay in
+/// registers across the stores to the forces.
+void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict chunk_springs,
+                      Vec2* __restrict force, double* __restrict torque, ForceBlock& blk) {
+    const std::uint32_t* __restrict touching = blk.touching.data();
+    const std::uint32_t* __restrict disk_i = blk.disk_i.data();
+    const std::uint32_t* __restrict disk_j = blk.disk_j.data();
+    const double* __restrict spring = blk.spring.data();
+    const double* __restrict fx = blk.fx.data();
+    const double* __restrict fy = blk.fy.data();
+    const double* __restrict torque_i = blk.torque_i.data();
+    const double* __restrict torque_j = blk.torque_j.data();
+    const double* __restrict overlap = blk.overlap.data();
+    double max_overlap = blk.max_overlap;
+    std::int64_t max_overlap_disk = blk.max_overlap_disk;
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = disk_i[k], j = disk_j[k];
+        chunk_springs[touching[k]] = spring[k];
+        force[i].x += fx[k];
+        force[i].y += fy[k];
+        torque[i] += torque_i[k];
+        if (j < row_end) {
+            force[j].x -= fx[k];
+            force[j].y -= fy[k];
+            torque[j] += torque_j[k];
+        } else {  // another block's disk, or a wall grain
+            blk.spilled.push_back({j, -fx[k], -fy[k], torque_j[k]});
+        }
+        if (overlap[k] > max_overlap) {  // rows ascend: the first maximum has the least i
+            max_overlap = overlap[k];
+            max_overlap_disk = i;
+        }
+    }
+    blk.max_overlap = max_overlap;
+    blk.max_overlap_disk = max_overlap_disk;
+}
+
 /// Disk–disk contacts of one block, chunk by chunk: screen the pairs (branch-free compaction
 /// of the touching ones; the springs of open pairs are forgotten), the contact law over the
 /// touching ones (a vector loop), then add F to disk i and −F to disk j, or to the spill list
@@ -227,27 +268,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                                  d.angular_velocity.data(), radius, d.inv_mass.data(),
                                  blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
                                  blk.torque_j.data(), blk.overlap.data());
-        // Scatter in contact order (rows ascending). Disk i gets its row's forces by plain
-        // read-modify-write: a register accumulator per row needs a branch on "new row" that
-        // mispredicts, rows holding about one contact each.
-        for (std::size_t k = 0; k < m; ++k) {
-            const std::uint32_t i = blk.disk_i[k], j = blk.disk_j[k];
-            spring_of[c0 + blk.touching[k]] = blk.spring[k];
-            force[i].x += blk.fx[k];
-            force[i].y += blk.fy[k];
-            torque[i] += blk.torque_i[k];
-            if (j < range.row_end) {
-                force[j].x -= blk.fx[k];
-                force[j].y -= blk.fy[k];
-                torque[j] += blk.torque_j[k];
-            } else {  // another block's disk, or a wall grain
-                blk.spilled.push_back({j, -blk.fx[k], -blk.fy[k], blk.torque_j[k]});
-            }
-            if (blk.overlap[k] > blk.max_overlap) {  // rows ascend: the first maximum has the least i
-                blk.max_overlap = blk.overlap[k];
-                blk.max_overlap_disk = i;
-            }
-        }
+        scatter_contacts(m, range.row_end, spring_of + c0, force, torque, blk);
         blk.n_contacts += m;
     }
 }
