@@ -259,8 +259,27 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     Vec2* force = d.force.data();
     double* torque = d.torque.data();
 
+    // Software prefetch of the disks ahead of the rows in work. The partners j of row i lie up
+    // to a strip of the space-filling numbering ahead of i, so they are first touched by a
+    // gather, which the hardware prefetchers do not anticipate; in large beds (beyond the
+    // caches) every such gather waited on memory.
+    constexpr std::uint32_t lookahead = 1024;  // disks ahead of the current row
+    std::uint32_t prefetched = range.row_begin;
+    const auto n_disks = static_cast<std::uint32_t>(d.size());
     for (std::size_t c0 = range.pair_begin; c0 < range.pair_end; c0 += chunk) {
         const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
+        const std::uint32_t ahead = std::min(pairs[c1 - 1].i + lookahead, n_disks);
+        for (; prefetched < ahead; prefetched += 4) {  // 4 disks per 64-byte line of Vec2
+            __builtin_prefetch(position + prefetched, 0, 3);
+            __builtin_prefetch(d.velocity.data() + prefetched, 0, 3);
+            __builtin_prefetch(force + prefetched, 1, 3);
+            if (prefetched % 8 == 0) {  // 8 disks per line of double
+                __builtin_prefetch(radius + prefetched, 0, 3);
+                __builtin_prefetch(d.angular_velocity.data() + prefetched, 0, 3);
+                __builtin_prefetch(d.inv_mass.data() + prefetched, 0, 3);
+                __builtin_prefetch(torque + prefetched, 1, 3);
+            }
+        }
         const std::size_t m = screen_pairs(c0, c1, box, pairs, position, radius, spring_of, blk);
         contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(),
                                  blk.contact_dx.data(), blk.contact_dy.data(),
@@ -358,8 +377,18 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
 
     ForceStats stats;
     MaxOverlap global_max;
+    // The spills, in block order. Their targets are scattered over the whole bed and, beyond the
+    // caches, each was a wait on memory: prefetch a few spills ahead.
+    constexpr std::size_t prefetch_distance = 16;
     for (const ForceBlock& blk : scratch.blocks) {
-        for (const SpilledForce& s : blk.spilled) {
+        const std::size_t n_spilled = blk.spilled.size();
+        for (std::size_t k = 0; k < n_spilled; ++k) {
+            if (k + prefetch_distance < n_spilled) {
+                const std::uint32_t ahead = blk.spilled[k + prefetch_distance].disk;
+                __builtin_prefetch(disks.force.data() + ahead, 1, 3);
+                __builtin_prefetch(disks.torque.data() + ahead, 1, 3);
+            }
+            const SpilledForce& s = blk.spilled[k];
             disks.force[s.disk] += Vec2{s.force_x, s.force_y};
             disks.torque[s.disk] += s.torque;
         }
