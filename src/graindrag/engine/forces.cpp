@@ -270,14 +270,17 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
         const std::uint32_t ahead = std::min(pairs[c1 - 1].i + lookahead, n_disks);
         for (; prefetched < ahead; prefetched += 4) {  // 4 disks per 64-byte line of Vec2
+            // Forces are prefetched for writing only inside the block: a write prefetch of the
+            // next block's lines would pull them away from the thread that owns them.
+            const bool own = prefetched < range.row_end;
             __builtin_prefetch(position + prefetched, 0, 3);
             __builtin_prefetch(d.velocity.data() + prefetched, 0, 3);
-            __builtin_prefetch(force + prefetched, 1, 3);
+            if (own) __builtin_prefetch(force + prefetched, 1, 3);
             if (prefetched % 8 == 0) {  // 8 disks per line of double
                 __builtin_prefetch(radius + prefetched, 0, 3);
                 __builtin_prefetch(d.angular_velocity.data() + prefetched, 0, 3);
                 __builtin_prefetch(d.inv_mass.data() + prefetched, 0, 3);
-                __builtin_prefetch(torque + prefetched, 1, 3);
+                if (own) __builtin_prefetch(torque + prefetched, 1, 3);
             }
         }
         const std::size_t m = screen_pairs(c0, c1, box, pairs, position, radius, spring_of, blk);
