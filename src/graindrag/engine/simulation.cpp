@@ -52,6 +52,8 @@ void Simulation::run(std::uint64_t n_steps) {
     const double dt = params_.dt, h = 0.5 * dt;
     const double mu_b_g = params_.basal_mu * params_.gravity;
     Disks& d = state_.disks;
+    // The springs a checkpoint_state() call copied out go stale now: state() never shows them.
+    if (!state_.springs.empty()) std::vector<SpringRecord>().swap(state_.springs);
     for (std::uint64_t s = 0; s < n_steps; ++s) {
         const bool fused = s > 0;
         if (fused) kick_intruder(state_.intruder, h);  // the closing kick of step s − 1
@@ -91,10 +93,9 @@ void Simulation::check_finite() const {
         throw SimulationError(fmt::format("step {}: the intruder state is not finite", state_.step));
 }
 
-State Simulation::checkpoint_state() const {
-    State s = state_;
-    s.springs = list_.springs();
-    return s;
+const State& Simulation::checkpoint_state() {
+    state_.springs = list_.springs();
+    return state_;
 }
 
 Observables Simulation::observe() const {

@@ -36,8 +36,9 @@ public:
     void check_finite() const;
 
     [[nodiscard]] const State& state() const { return state_; }
-    /// A copy with the contact history filled in, ready to checkpoint.
-    [[nodiscard]] State checkpoint_state() const;
+    /// The state with the contact history filled in, ready to checkpoint: no copy of the disk
+    /// arrays (at N = 10⁶ a copy was 100 MB). The next step empties the springs again.
+    [[nodiscard]] const State& checkpoint_state();
     [[nodiscard]] Observables observe() const;
     [[nodiscard]] const EngineParams& params() const { return params_; }
     [[nodiscard]] const NeighborList& neighbor_list() const { return list_; }

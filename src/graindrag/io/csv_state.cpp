@@ -19,6 +19,7 @@
 #include <system_error>
 
 #include "graindrag/core/error.hpp"
+#include "graindrag/io/text_writer.hpp"
 
 namespace graindrag::io {
 namespace {
@@ -141,24 +142,17 @@ std::vector<engine::LoadedGrain> read_csv_grains(const std::string& path) {
 
 void write_csv_grains(const std::string& path, const engine::State& s) {
     const engine::Disks& d = s.disks;
-    std::string out;
-    out.reserve(128 * (d.size() + 2));
-    auto it = std::back_inserter(out);
-    fmt::format_to(it,
-                   "# graindrag grains: step {}, time {}, box {} x {}, "
-                   "periodic_y {}; the intruder is not included\n",
-                   s.step, s.time, s.box.length_x, s.box.length_y, s.box.periodic_y ? 1 : 0);
-    out += "x,y,diameter,vx,vy,omega,fixed\n";
+    TextFileWriter out(path);
+    out.print("# graindrag grains: step {}, time {}, box {} x {}, "
+              "periodic_y {}; the intruder is not included\n",
+              s.step, s.time, s.box.length_x, s.box.length_y, s.box.periodic_y ? 1 : 0);
+    out.write("x,y,diameter,vx,vy,omega,fixed\n");
     for (std::size_t i = 0; i < d.size(); ++i)
-        fmt::format_to(it, "{},{},{},{},{},{},{}\n",
-                       d.position[i].x, d.position[i].y, 2.0 * d.radius[i], d.velocity[i].x,
-                       d.velocity[i].y, d.angular_velocity[i], d.is_fixed(i) ? 1 : 0);
+        out.print("{},{},{},{},{},{},{}\n",
+              d.position[i].x, d.position[i].y, 2.0 * d.radius[i], d.velocity[i].x,
+              d.velocity[i].y, d.angular_velocity[i], d.is_fixed(i) ? 1 : 0);
 
-    std::ofstream os(path, std::ios::binary | std::ios::trunc);
-    if (!os) throw IoError(fmt::format("{}: cannot open for writing", path));
-    os.write(out.data(), static_cast<std::streamsize>(out.size()));
-    os.close();
-    if (!os) throw IoError(fmt::format("{}: write failed (disk full?)", path));
+    out.finish();
 }
 
 }  // namespace graindrag::io

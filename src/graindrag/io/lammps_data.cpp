@@ -3,6 +3,7 @@
 // round-trip form (fmt "{}") and parsed with std::from_chars, so write → read is exact.
 #include "graindrag/io/lammps_data.hpp"
 #include "graindrag/io/text.hpp"
+#include "graindrag/io/text_writer.hpp"
 
 #include <fmt/format.h>
 
@@ -15,6 +16,7 @@
 #include <iterator>
 #include <numeric>
 #include <optional>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <unordered_map>
@@ -54,8 +56,15 @@ std::optional<long long> to_integer(std::string_view s) {
     return v;
 }
 
-/// Whole file as lines without their terminators ('\r' of CRLF files removed too).
-std::vector<std::string> read_lines(const std::string& path, std::string_view what) {
+/// A whole file and its lines without their terminators ('\r' of CRLF files removed too), as
+/// views into one buffer: a line costs 16 bytes instead of a string and its allocation, which
+/// for a 10⁶-grain file was most of the program's peak memory.
+struct FileLines {
+    std::string text;
+    std::vector<std::string_view> lines;
+};
+
+FileLines read_lines(const std::string& path, std::string_view what) {
     std::ifstream is(path, std::ios::binary);
     if (!is) {
         std::error_code ec;
@@ -64,22 +73,22 @@ std::vector<std::string> read_lines(const std::string& path, std::string_view wh
                                   exists ? "permission denied or not a regular file"
                                          : "no such file"));
     }
-    std::vector<std::string> lines;
-    std::string line;
-    while (std::getline(is, line)) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        lines.push_back(std::move(line));
-    }
+    FileLines out;
+    std::ostringstream buffer;
+    buffer << is.rdbuf();
     if (is.bad()) throw IoError(fmt::format("{}: read error", path));
-    return lines;
-}
-
-void write_text_file(const std::string& path, const std::string& content) {
-    std::ofstream os(path, std::ios::binary | std::ios::trunc);
-    if (!os) throw IoError(fmt::format("{}: cannot open for writing", path));
-    os.write(content.data(), static_cast<std::streamsize>(content.size()));
-    os.close();
-    if (!os) throw IoError(fmt::format("{}: write failed (disk full?)", path));
+    out.text = std::move(buffer).str();
+    const std::string_view all = out.text;
+    std::size_t start = 0;
+    while (start < all.size()) {
+        std::size_t end = all.find('\n', start);
+        if (end == std::string_view::npos) end = all.size();
+        std::string_view line = all.substr(start, end - start);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        out.lines.push_back(line);
+        start = end + 1;
+    }
+    return out;
 }
 
 /// Parser of one data file; every error names path:line.
@@ -89,9 +98,9 @@ public:
         : path_(std::move(path)), periodic_y_(periodic_y) {}
 
     LoadedData read() {
-        lines_ = read_lines(path_, "LAMMPS data file");
-        if (lines_.empty()) fail_file("empty file, expected a LAMMPS data file");
-        written_by_graindrag_ = lines_[0].find(kGeneratorTag) != std::string::npos;
+        file_ = read_lines(path_, "LAMMPS data file");
+        if (file_.lines.empty()) fail_file("empty file, expected a LAMMPS data file");
+        written_by_graindrag_ = file_.lines[0].find(kGeneratorTag) != std::string::npos;
         std::size_t i = parse_header();
         parse_sections(i);
         return finish();
@@ -156,8 +165,8 @@ private:
     /// Header lines after the title, up to the first section keyword; returns its index.
     std::size_t parse_header() {
         std::size_t i = 1;
-        for (; i < lines_.size(); ++i) {
-            const std::string_view raw = lines_[i];
+        for (; i < file_.lines.size(); ++i) {
+            const std::string_view raw = file_.lines[i];
             if (trim(raw).starts_with('#')) {
                 read_graindrag_comment(trim(raw));
                 continue;
@@ -291,8 +300,8 @@ private:
     }
 
     void parse_sections(std::size_t i) {
-        for (; i < lines_.size(); ++i) {
-            const std::string_view raw = lines_[i];
+        for (; i < file_.lines.size(); ++i) {
+            const std::string_view raw = file_.lines[i];
             const auto content = content_of(raw);
             if (content.empty()) continue;
             if (starts_section(content)) {
@@ -303,7 +312,7 @@ private:
             if (section_ == Section::atoms) parse_atom(i, tok);
             else if (section_ == Section::velocities) parse_velocity(i, tok);
         }
-        end_section(lines_.empty() ? 0 : lines_.size() - 1, true);
+        end_section(file_.lines.empty() ? 0 : file_.lines.size() - 1, true);
     }
 
     LoadedData finish() {
@@ -357,7 +366,7 @@ private:
     static constexpr std::size_t kUnknown = static_cast<std::size_t>(-1);
     std::string path_;
     bool periodic_y_ = false;
-    std::vector<std::string> lines_;
+    FileLines file_;
     bool written_by_graindrag_ = false;
     bool has_margin_ = false;
     std::optional<double> recorded_lx_, recorded_ly_;
@@ -392,44 +401,41 @@ void write_lammps_data(const std::string& path, const engine::State& s) {
     const engine::Disks& d = s.disks;
     const std::size_t n = d.size();
     const LammpsBounds b = lammps_bounds(s.box);
-    std::string out;
-    out.reserve(256 * (n + 8));
-    auto it = std::back_inserter(out);
+    TextFileWriter out(path);
 
-    fmt::format_to(it,
-                   "LAMMPS data file written by graindrag: step {}, time {}, {} grains "
-                   "(atom_style sphere, dimension 2)\n",
-                   s.step, s.time, n);
-    fmt::format_to(it, "{} length_x {} length_y {} periodic_y {}\n", kBoxRecord,
-                   s.box.length_x, s.box.length_y, s.box.periodic_y ? 1 : 0);
-    out += "# Units: d = m = k_n = 1 (small-grain diameter, small-grain mass, normal stiffness).\n"
-           "# Types: 1 = small mobile grain, 2 = large mobile grain (radius > 0.6 d), "
-           "3 = fixed wall grain.\n"
-           "# The density column 4/pi gives m_i = (d_i/d)^2 m for discs, but atom_style sphere\n"
-           "# computes the mass of a 3D sphere from it unless, after read_data, you run\n"
-           "#   set type * density/disc 1.2732395447351628\n"
-           "# and integrate only the mobile grains (type 3 is fixed), e.g.\n"
-           "#   group mobile type 1 2\n"
-           "#   fix 1 mobile nve/sphere disc\n";
+    out.print("LAMMPS data file written by graindrag: step {}, time {}, {} grains "
+              "(atom_style sphere, dimension 2)\n",
+              s.step, s.time, n);
+    out.print("{} length_x {} length_y {} periodic_y {}\n", kBoxRecord,
+              s.box.length_x, s.box.length_y, s.box.periodic_y ? 1 : 0);
+    out.write("# Units: d = m = k_n = 1 (small-grain diameter, small-grain mass, normal stiffness).\n"
+              "# Types: 1 = small mobile grain, 2 = large mobile grain (radius > 0.6 d), "
+              "3 = fixed wall grain.\n"
+              "# The density column 4/pi gives m_i = (d_i/d)^2 m for discs, but atom_style sphere\n"
+              "# computes the mass of a 3D sphere from it unless, after read_data, you run\n"
+              "#   set type * density/disc 1.2732395447351628\n"
+              "# and integrate only the mobile grains (type 3 is fixed), e.g.\n"
+              "#   group mobile type 1 2\n"
+              "#   fix 1 mobile nve/sphere disc\n");
     if (!s.box.periodic_y)
-        fmt::format_to(it, "# y bounds are {} (walls at y = +-L_y/2) so that every atom is "
-                           "inside the box.\n",
-                       kMarginMarker);
-    out += "# The elliptic intruder is not written: LAMMPS atoms cannot represent it.\n\n";
+        out.print("# y bounds are {} (walls at y = +-L_y/2) so that every atom is "
+                      "inside the box.\n",
+                  kMarginMarker);
+    out.write("# The elliptic intruder is not written: LAMMPS atoms cannot represent it.\n\n");
 
-    fmt::format_to(it, "{} atoms\n3 atom types\n\n", n);
-    fmt::format_to(it, "{} {} xlo xhi\n", b.xlo, b.xhi);
-    fmt::format_to(it, "{} {} ylo yhi\n", b.ylo, b.yhi);
-    out += "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+    out.print("{} atoms\n3 atom types\n\n", n);
+    out.print("{} {} xlo xhi\n", b.xlo, b.xhi);
+    out.print("{} {} ylo yhi\n", b.ylo, b.yhi);
+    out.write("-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n");
     for (std::size_t i = 0; i < n; ++i)
-        fmt::format_to(it, "{} {} {} {} {} {} 0\n", i + 1,
-                       lammps_atom_type(d, i), 2.0 * d.radius[i], lammps_disc_density,
-                       d.position[i].x, d.position[i].y);
-    out += "\nVelocities\n\n";
+        out.print("{} {} {} {} {} {} 0\n", i + 1,
+                  lammps_atom_type(d, i), 2.0 * d.radius[i], lammps_disc_density,
+                  d.position[i].x, d.position[i].y);
+    out.write("\nVelocities\n\n");
     for (std::size_t i = 0; i < n; ++i)
-        fmt::format_to(it, "{} {} {} 0 0 0 {}\n", i + 1, d.velocity[i].x,
-                       d.velocity[i].y, d.angular_velocity[i]);
-    write_text_file(path, out);
+        out.print("{} {} {} 0 0 0 {}\n", i + 1, d.velocity[i].x,
+                  d.velocity[i].y, d.angular_velocity[i]);
+    out.finish();
 }
 
 LoadedData read_lammps_data(const std::string& path, bool periodic_y) {
