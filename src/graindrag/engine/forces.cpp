@@ -15,7 +15,10 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
+#include <fmt/format.h>
+
 #include "graindrag/contact/contact_force.hpp"
+#include "graindrag/core/error.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
 
 namespace graindrag::engine {
@@ -121,7 +124,7 @@ inline double distance2(Vec2 r) {
 /// measured 1.6× slower than scalar).
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
-                         const double* __restrict radius, double* __restrict spring_of,
+                         const double* __restrict contact_distance, double* __restrict spring_of,
                          ForceBlock& out) {
     std::uint32_t* __restrict touching = out.touching.data();
     std::uint32_t* __restrict disk_i = out.disk_i.data();
@@ -155,7 +158,7 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
                 dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ), dy, ly);
                 dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ), dy, ly);
             }
-            const __m512d sum_r = _mm512_add_pd(_mm512_i32gather_pd(vi, radius, 8), _mm512_i32gather_pd(vj, radius, 8));
+            const __m512d sum_r = _mm512_loadu_pd(contact_distance + p);
             const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
             const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(sum_r, sum_r), _CMP_LT_OQ);
             const __m512d xi = _mm512_loadu_pd(spring_of + p);
@@ -175,7 +178,7 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     for (; p < c1; ++p) {
         const Pair pr = pairs[p];
         const Vec2 r_ij = box.minimum_image_wrapped(position[pr.i], position[pr.j]);
-        const double sum_r = radius[pr.i] + radius[pr.j];
+        const double sum_r = contact_distance[p];
         const double d2 = distance2(r_ij);
         const bool touch = d2 < sum_r * sum_r;
         const double xi = spring_of[p];
@@ -283,7 +286,8 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                 if (own) __builtin_prefetch(torque + prefetched, 1, 3);
             }
         }
-        const std::size_t m = screen_pairs(c0, c1, box, pairs, position, radius, spring_of, blk);
+        const std::size_t m = screen_pairs(c0, c1, box, pairs, position,
+                                           list.pair_contact_distance.data(), spring_of, blk);
         contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(),
                                  blk.contact_dx.data(), blk.contact_dy.data(),
                                  blk.contact_dist2.data(), blk.spring.data(), d.velocity.data(),
@@ -355,6 +359,12 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
                           Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
     const std::size_t n = disks.size();
     const std::size_t n_blocks = force_block_count(disks.n_mobile);
+    // The list's per-pair arrays are public for the kernels; one edited by hand must stay whole.
+    if (list.pair_spring.size() != list.pairs.size() ||
+        list.pair_contact_distance.size() != list.pairs.size())
+        throw SimulationError(fmt::format(
+            "neighbour list out of step: {} pairs, {} springs, {} contact distances",
+            list.pairs.size(), list.pair_spring.size(), list.pair_contact_distance.size()));
     scratch.blocks.resize(n_blocks);
     const bool reduced_mass = params.contact.damping == contact::DampingModel::reduced_mass;
     const auto n_signed = static_cast<std::ptrdiff_t>(n);

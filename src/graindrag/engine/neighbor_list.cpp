@@ -42,6 +42,13 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     std::swap(pair_spring, old_springs_);
     build_pairs(box, disks, skin);
     merge_springs(old_pairs_, old_springs_, pairs, pair_spring, pair_less);
+    pair_contact_distance.resize(pairs.size());
+    const auto n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
+#pragma omp parallel for schedule(static) if (disks.size() >= min_disks_for_threads)
+    for (std::ptrdiff_t p = 0; p < n_pairs; ++p) {
+        const Pair pr = pairs[static_cast<std::size_t>(p)];
+        pair_contact_distance[static_cast<std::size_t>(p)] = disks.radius[pr.i] + disks.radius[pr.j];
+    }
 
     std::swap(intruder_candidates, old_candidates_);
     std::swap(intruder_spring, old_springs_);
@@ -69,7 +76,8 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
 }
 
 std::size_t NeighborList::memory_bytes() const {
-    std::size_t bytes = heap_bytes(pairs) + heap_bytes(pair_spring) + heap_bytes(intruder_candidates) +
+    std::size_t bytes = heap_bytes(pairs) + heap_bytes(pair_spring) + heap_bytes(pair_contact_distance) +
+                        heap_bytes(intruder_candidates) +
                         heap_bytes(intruder_spring) + heap_bytes(reference_position_) +
                         heap_bytes(old_pairs_) + heap_bytes(old_springs_) + heap_bytes(old_candidates_) +
                         heap_bytes(cell_of_) + heap_bytes(cell_start_) + heap_bytes(cell_members_) +

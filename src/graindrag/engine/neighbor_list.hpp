@@ -57,6 +57,9 @@ public:
     // Plain arrays for the force kernels (read by engine/forces.cpp).
     std::vector<Pair> pairs;                    ///< sorted (i, j), i < j
     std::vector<double> pair_spring;            ///< ξ per pair                     [d]
+    /// r_i + r_j per pair, summed as the screening would (radius[i] + radius[j]): read in
+    /// sequence, it saves the screening two gathers per pair.                         [d]
+    std::vector<double> pair_contact_distance;
     std::vector<std::uint32_t> intruder_candidates;  ///< disks near the intruder, sorted
     std::vector<double> intruder_spring;        ///< ξ per candidate                [d]
     std::size_t rebuild_count = 0;

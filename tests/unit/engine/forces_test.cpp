@@ -167,6 +167,8 @@ TEST(Forces, ResultDoesNotDependOnChunkAlignment) {
             const auto offset = at - list_b.pairs.begin();
             list_b.pairs.insert(at, Pair{0, j});
             list_b.pair_spring.insert(list_b.pair_spring.begin() + offset, 0.0);
+            list_b.pair_contact_distance.insert(list_b.pair_contact_distance.begin() + offset,
+                                                a0.disks.radius[0] + a0.disks.radius[j]);
         }
         State b = a0;
         ForceScratch scratch_b;
