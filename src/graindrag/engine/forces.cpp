@@ -145,13 +145,26 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
         const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
         const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+        const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
         for (; p + 8 <= c1; p += 8) {
             const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
             const __m256i vi = _mm512_cvtepi64_epi32(ij);
             const __m256i vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
-            const __m256i vi2 = _mm256_slli_epi32(vi, 1), vj2 = _mm256_slli_epi32(vj, 1);
-            __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(vi2, xy, 8), _mm512_i32gather_pd(vj2, xy, 8));
-            __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(vi2, xy + 1, 8), _mm512_i32gather_pd(vj2, xy + 1, 8));
+            // r_i − r_j per lane as one 128-bit (x, y) subtraction, then transposed into an x and
+            // a y vector: 16 plain loads instead of four gathers.
+            const auto diff = [&](std::size_t k) {
+                const Pair pr = pairs[p + k];
+                return _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{pr.i}), _mm_loadu_pd(xy + 2 * std::size_t{pr.j}));
+            };
+            const __m256d d01 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(0)), diff(1), 1);
+            const __m256d d23 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(2)), diff(3), 1);
+            const __m256d d45 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(4)), diff(5), 1);
+            const __m256d d67 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(6)), diff(7), 1);
+            const __m512d lo = _mm512_insertf64x4(_mm512_castpd256_pd512(d01), d23, 1);
+            const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(d45), d67, 1);
+            __m512d dx = _mm512_permutex2var_pd(lo, even, hi);
+            __m512d dy = _mm512_permutex2var_pd(lo, odd, hi);
             dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
             dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
             if (box.periodic_y) {
