@@ -52,7 +52,9 @@ namespace {
 /// The fused kick-drift over disks [begin, end): a plain function of restrict pointers, so that
 /// the compiler knows the arrays do not overlap and vectorises without run-time alias checks.
 /// `Kicks` = 2 applies the closing half kick of the previous step first (the same forces).
-template <int Kicks>
+/// `Friction` = false when μ_b g = 0: the friction update is then the identity and its square
+/// root and division per kick are skipped (results unchanged).
+template <int Kicks, bool Friction>
 double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry::Box box,
                         double h, double mu_b_g, double dt, Vec2* __restrict position,
                         Vec2* __restrict velocity, double* __restrict angle,
@@ -67,7 +69,8 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
         Vec2 v = velocity[i];
         double w = omega[i];
         for (int kick = 0; kick < Kicks; ++kick) {
-            v = contact::apply_basal_friction(v + (h * inv_mass[i]) * force[i], mu_b_g, h);
+            v = v + (h * inv_mass[i]) * force[i];
+            if constexpr (Friction) v = contact::apply_basal_friction(v, mu_b_g, h);
             w = w + h * inv_inertia[i] * torque[i];
         }
         velocity[i].x = v.x;  // component stores: GCC 12 does not vectorise struct stores
@@ -103,7 +106,9 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
         begin = n * tid / n_threads;
         end = n * (tid + 1) / n_threads;
 #endif
-        const auto range = closing_kick_first ? kick_drift_range<2> : kick_drift_range<1>;
+        const bool friction = mu_b_g != 0.0;
+        const auto range = closing_kick_first ? (friction ? kick_drift_range<2, true> : kick_drift_range<2, false>)
+                                              : (friction ? kick_drift_range<1, true> : kick_drift_range<1, false>);
         max_d2 = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
                                   disks.velocity.data(), disks.angle.data(),
                                   disks.angular_velocity.data(), disks.image_x.data(),
