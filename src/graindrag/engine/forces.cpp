@@ -73,7 +73,8 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
                  const std::uint32_t* __restrict disk_i, const std::uint32_t* __restrict disk_j,
                  const double* __restrict dx, const double* __restrict dy,
                  const double* __restrict dist2, double* __restrict spring,
-                 const Vec2* __restrict velocity, const double* __restrict omega,
+                 const double* __restrict dvx, const double* __restrict dvy,
+                 const double* __restrict omega,
                  const double* __restrict radius, const double* __restrict inv_mass,
                  double* __restrict fx, double* __restrict fy, double* __restrict torque_i,
                  double* __restrict torque_j, double* __restrict overlap_out) {
@@ -87,7 +88,7 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
         const double r_i = radius[i], r_j = radius[j];
         const double overlap = r_i + r_j - dist;
         const double a_i = r_i - 0.5 * overlap, a_j = r_j - 0.5 * overlap;
-        const Vec2 v_ij{velocity[i].x - velocity[j].x, velocity[i].y - velocity[j].y};
+        const Vec2 v_ij{dvx[k], dvy[k]};
         const ContactKinematics kin{overlap, dot(v_ij, n),
                                     dot(v_ij, t) - (a_i * omega[i] + a_j * omega[j])};
         const PairCoefficients c =
@@ -101,6 +102,38 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
         torque_i[k] = -a_i * f.tangential;
         torque_j[k] = -a_j * f.tangential;
         overlap_out[k] = overlap;
+    }
+}
+
+/// v_i − v_j for the m contacts of a chunk, into contiguous arrays for the contact law. With
+/// AVX-512, eight contacts at a time from 128-bit (vx, vy) loads transposed into x and y
+/// vectors, as in the screening: plain loads, where the law's own loop would gather.
+void relative_velocities(std::size_t m, const std::uint32_t* __restrict disk_i,
+                         const std::uint32_t* __restrict disk_j, const Vec2* __restrict velocity,
+                         double* __restrict dvx, double* __restrict dvy) {
+    std::size_t k = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    const double* v = &velocity[0].x;
+    const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+    const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
+    const auto diff = [&](std::size_t q) {
+        return _mm_sub_pd(_mm_loadu_pd(v + 2 * std::size_t{disk_i[q]}),
+                          _mm_loadu_pd(v + 2 * std::size_t{disk_j[q]}));
+    };
+    for (; k + 8 <= m; k += 8) {
+        const __m256d d01 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k)), diff(k + 1), 1);
+        const __m256d d23 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k + 2)), diff(k + 3), 1);
+        const __m256d d45 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k + 4)), diff(k + 5), 1);
+        const __m256d d67 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k + 6)), diff(k + 7), 1);
+        const __m512d lo = _mm512_insertf64x4(_mm512_castpd256_pd512(d01), d23, 1);
+        const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(d45), d67, 1);
+        _mm512_storeu_pd(dvx + k, _mm512_permutex2var_pd(lo, even, hi));
+        _mm512_storeu_pd(dvy + k, _mm512_permutex2var_pd(lo, odd, hi));
+    }
+#endif
+    for (; k < m; ++k) {
+        dvx[k] = velocity[disk_i[k]].x - velocity[disk_j[k]].x;
+        dvy[k] = velocity[disk_i[k]].y - velocity[disk_j[k]].y;
     }
 }
 
@@ -266,7 +299,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.n_contacts = 0;
     for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk);
     for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
-                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap})
+                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
         v->resize(chunk);
     const Pair* pairs = list.pairs.data();
     double* spring_of = list.pair_spring.data();
@@ -301,10 +334,12 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         }
         const std::size_t m = screen_pairs(c0, c1, box, pairs, position,
                                            list.pair_contact_distance.data(), spring_of, blk);
+        relative_velocities(m, blk.disk_i.data(), blk.disk_j.data(), d.velocity.data(),
+                            blk.dvx.data(), blk.dvy.data());
         contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(),
                                  blk.contact_dx.data(), blk.contact_dy.data(),
-                                 blk.contact_dist2.data(), blk.spring.data(), d.velocity.data(),
-                                 d.angular_velocity.data(), radius, d.inv_mass.data(),
+                                 blk.contact_dist2.data(), blk.spring.data(), blk.dvx.data(),
+                                 blk.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
                                  blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
                                  blk.torque_j.data(), blk.overlap.data());
         scatter_contacts(m, range.row_end, spring_of + c0, force, torque, blk);
@@ -355,7 +390,7 @@ std::size_t ForceScratch::memory_bytes() const {
     for (const ForceBlock& b : blocks)
         bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
                  heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
-                 heap_bytes(b.spring) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
+                 heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
                  heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled);
     return bytes;
 }
