@@ -31,7 +31,8 @@ struct SpilledForce {
 };
 
 /// Per-block work space of the disk–disk pass, reused across steps.
-struct ForceBlock {
+/// Cache-line aligned: neighbouring blocks belong to different threads.
+struct alignas(64) ForceBlock {
     static constexpr std::size_t chunk = 256;  ///< pairs screened before their contacts run
     // One entry per touching pair k of the current chunk (structure of arrays, so that the
     // contact law runs as one vector loop):

@@ -21,14 +21,30 @@ namespace graindrag::engine {
 namespace {
 
 /// Two-pointer merge of the springs of an old sorted key list into a new sorted key list.
+/// In parallel for long lists: each thread merges one range of the new keys, starting from the
+/// first old key not below the range's first (a pure function of the two lists).
 template <class Key, class Less>
 void merge_springs(const std::vector<Key>& old_keys, const std::vector<double>& old_springs,
                    const std::vector<Key>& new_keys, std::vector<double>& new_springs, Less less) {
-    new_springs.assign(new_keys.size(), 0.0);
-    std::size_t a = 0;
-    for (std::size_t b = 0; b < new_keys.size() && a < old_keys.size(); ++b) {
-        while (a < old_keys.size() && less(old_keys[a], new_keys[b])) ++a;
-        if (a < old_keys.size() && !less(new_keys[b], old_keys[a])) new_springs[b] = old_springs[a];
+    new_springs.resize(new_keys.size());
+    const auto n_new = static_cast<std::int64_t>(new_keys.size());
+#pragma omp parallel if (new_keys.size() >= 4 * min_disks_for_threads)
+    {
+        std::int64_t begin = 0, end = n_new;
+#ifdef GRAINDRAG_OPENMP
+        const std::int64_t tid = omp_get_thread_num(), n_threads = omp_get_num_threads();
+        begin = n_new * tid / n_threads;
+        end = n_new * (tid + 1) / n_threads;
+#endif
+        if (begin < end) {
+            auto a = static_cast<std::size_t>(
+                std::lower_bound(old_keys.begin(), old_keys.end(), new_keys[static_cast<std::size_t>(begin)], less) -
+                old_keys.begin());
+            for (auto b = static_cast<std::size_t>(begin); b < static_cast<std::size_t>(end); ++b) {
+                while (a < old_keys.size() && less(old_keys[a], new_keys[b])) ++a;
+                new_springs[b] = a < old_keys.size() && !less(new_keys[b], old_keys[a]) ? old_springs[a] : 0.0;
+            }
+        }
     }
 }
 constexpr auto pair_less = [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); };
@@ -148,7 +164,7 @@ std::size_t NeighborList::memory_bytes() const {
                         heap_bytes(old_pairs_) + heap_bytes(old_springs_) + heap_bytes(old_candidates_) +
                         heap_bytes(cell_of_) + heap_bytes(cell_start_) + heap_bytes(cell_members_) +
                         heap_bytes(cell_position_) + heap_bytes(cell_radius_) + heap_bytes(thread_pairs_);
-    for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows);
+    for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows.pairs);
     return bytes;
 }
 
@@ -208,7 +224,7 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
 #endif
 #pragma omp single
         thread_pairs_.resize(static_cast<std::size_t>(n_threads));
-        auto& local = thread_pairs_[static_cast<std::size_t>(tid)];
+        auto& local = thread_pairs_[static_cast<std::size_t>(tid)].pairs;
         local.clear();
         std::vector<std::uint32_t> row;
         const std::int64_t begin = n_rows * tid / n_threads, end = n_rows * (tid + 1) / n_threads;
@@ -253,11 +269,16 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             for (std::size_t a = 0; a < m; ++a) local.push_back({i, row[a]});
         }
     }
-    pairs.clear();
-    std::size_t total = 0;
-    for (const auto& local : thread_pairs_) total += local.size();
-    pairs.reserve(total);  // exactly: the list is the largest array of a run
-    for (const auto& local : thread_pairs_) pairs.insert(pairs.end(), local.begin(), local.end());
+    // Concatenate the threads' rows in thread order, each thread copying its own.
+    std::vector<std::size_t> offset(thread_pairs_.size() + 1, 0);
+    for (std::size_t t = 0; t < thread_pairs_.size(); ++t) offset[t + 1] = offset[t] + thread_pairs_[t].pairs.size();
+    pairs.resize(offset.back());
+    const auto n_parts = static_cast<std::ptrdiff_t>(thread_pairs_.size());
+#pragma omp parallel for schedule(static) if (n >= min_disks_for_threads)
+    for (std::ptrdiff_t t = 0; t < n_parts; ++t) {
+        const auto& local = thread_pairs_[static_cast<std::size_t>(t)].pairs;
+        std::copy(local.begin(), local.end(), pairs.begin() + static_cast<std::ptrdiff_t>(offset[static_cast<std::size_t>(t)]));
+    }
 }
 
 void NeighborList::build_pairs_brute_force(const geometry::Box& box, const Disks& disks,

@@ -72,7 +72,12 @@ private:
     std::vector<Pair> old_pairs_;
     std::vector<double> old_springs_;
     std::vector<std::uint32_t> old_candidates_;
-    std::vector<std::vector<Pair>> thread_pairs_;
+    /// One thread's rows of a build, on its own cache line: the threads push_back concurrently,
+    /// and vector headers sharing a line made every push_back a cache-line transfer.
+    struct alignas(64) ThreadRows {
+        std::vector<Pair> pairs;
+    };
+    std::vector<ThreadRows> thread_pairs_;
     std::vector<int> cell_of_;
     std::vector<std::uint32_t> cell_start_, cell_members_;
     std::vector<Vec2> cell_position_;
