@@ -76,7 +76,7 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
                  const double* __restrict dvx, const double* __restrict dvy,
                  const double* __restrict omega,
                  const double* __restrict radius, const double* __restrict inv_mass,
-                 double* __restrict force_xy, double* __restrict torque_i,
+                 double* __restrict fx, double* __restrict fy, double* __restrict torque_i,
                  double* __restrict torque_j, double* __restrict overlap_out) {
     const PairCoefficients same_for_all = contact::pair_coefficients(law, 0.5);
     for (std::size_t k = 0; k < m; ++k) {
@@ -97,8 +97,8 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
                         : same_for_all;
         const auto f = contact::contact_force(c, kin, spring[k], dt);
         spring[k] = f.spring;
-        force_xy[2 * k] = f.normal * n.x + f.tangential * t.x;
-        force_xy[2 * k + 1] = f.normal * n.y + f.tangential * t.y;
+        fx[k] = f.normal * n.x + f.tangential * t.x;
+        fy[k] = f.normal * n.y + f.tangential * t.y;
         torque_i[k] = -a_i * f.tangential;
         torque_j[k] = -a_j * f.tangential;
         overlap_out[k] = overlap;
@@ -256,7 +256,8 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     const std::uint32_t* __restrict disk_i = blk.disk_i.data();
     const std::uint32_t* __restrict disk_j = blk.disk_j.data();
     const double* __restrict spring = blk.spring.data();
-    const double* __restrict force_xy = blk.force_xy.data();
+    const double* __restrict fx = blk.fx.data();
+    const double* __restrict fy = blk.fy.data();
     const double* __restrict torque_i = blk.torque_i.data();
     const double* __restrict torque_j = blk.torque_j.data();
     const double* __restrict overlap = blk.overlap.data();
@@ -265,25 +266,15 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t i = disk_i[k], j = disk_j[k];
         chunk_springs[touching[k]] = spring[k];
-#if defined(__SSE2__)
-        // (x, y) as one 128-bit add: half the loads and stores of the force updates.
-        const __m128d f = _mm_loadu_pd(force_xy + 2 * k);
-        _mm_storeu_pd(&force[i].x, _mm_add_pd(_mm_loadu_pd(&force[i].x), f));
-#else
-        force[i].x += force_xy[2 * k];
-        force[i].y += force_xy[2 * k + 1];
-#endif
+        force[i].x += fx[k];
+        force[i].y += fy[k];
         torque[i] += torque_i[k];
         if (j < row_end) {
-#if defined(__SSE2__)
-            _mm_storeu_pd(&force[j].x, _mm_sub_pd(_mm_loadu_pd(&force[j].x), f));
-#else
-            force[j].x -= force_xy[2 * k];
-            force[j].y -= force_xy[2 * k + 1];
-#endif
+            force[j].x -= fx[k];
+            force[j].y -= fy[k];
             torque[j] += torque_j[k];
         } else {  // another block's disk, or a wall grain
-            blk.spilled.push_back({j, -force_xy[2 * k], -force_xy[2 * k + 1], torque_j[k]});
+            blk.spilled.push_back({j, -fx[k], -fy[k], torque_j[k]});
         }
         if (overlap[k] > max_overlap) {  // rows ascend: the first maximum has the least i
             max_overlap = overlap[k];
@@ -307,10 +298,9 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
     for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk);
-    for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring,
-                    &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
+    for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
+                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
         v->resize(chunk);
-    blk.force_xy.resize(2 * chunk);
     const Pair* pairs = list.pairs.data();
     double* spring_of = list.pair_spring.data();
     const Vec2* position = d.position.data();
@@ -350,7 +340,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                                  blk.contact_dx.data(), blk.contact_dy.data(),
                                  blk.contact_dist2.data(), blk.spring.data(), blk.dvx.data(),
                                  blk.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
-                                 blk.force_xy.data(), blk.torque_i.data(),
+                                 blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
                                  blk.torque_j.data(), blk.overlap.data());
         scatter_contacts(m, range.row_end, spring_of + c0, force, torque, blk);
         blk.n_contacts += m;
@@ -400,7 +390,7 @@ std::size_t ForceScratch::memory_bytes() const {
     for (const ForceBlock& b : blocks)
         bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
                  heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
-                 heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.force_xy) + heap_bytes(b.torque_i) +
+                 heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
                  heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled);
     return bytes;
 }
