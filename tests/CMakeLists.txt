@@ -51,3 +51,12 @@ add_test(NAME bench_throughput_smoke
 set_tests_properties(bench_throughput_smoke PROPERTIES LABELS e2e TIMEOUT 300
   PASS_REGULAR_EXPRESSION "ratio paper/disk-only [0-9.]+.*\n10000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\) +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+"
   FAIL_REGULAR_EXPRESSION "error|unknown option")
+
+# Smoke test of the LAMMPS comparison: skipped (77) where Debian's lammps is not installed, as
+# on CI; elsewhere a 1000-grain, 100-step run of both codes and the cross-check.
+add_test(NAME bench_compare_lammps_smoke
+  COMMAND ${CMAKE_COMMAND} -E env GRAINDRAG=$<TARGET_FILE:graindrag>
+          ${PROJECT_SOURCE_DIR}/bench/compare-lammps --n 1000 --steps 100 --repeats 1 --no-install
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/compare-smoke)
+set_tests_properties(bench_compare_lammps_smoke PROPERTIES LABELS e2e TIMEOUT 300 SKIP_RETURN_CODE 77
+  PASS_REGULAR_EXPRESSION "cross-check.*step  1000 ")
