@@ -24,6 +24,9 @@ add_library(graindrag_engine STATIC
   graindrag/engine/system_builder.cpp
   graindrag/engine/simulation.cpp)
 add_library(graindrag::engine ALIAS graindrag_engine)
+# The kicks must round the same in kick_disks and in the fused kick-drift (Simulation::run(n) ==
+# n × step(), bit for bit): no fused multiply-adds chosen differently per loop by the compiler.
+set_source_files_properties(graindrag/engine/integrator.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(graindrag_engine PUBLIC graindrag::contact PRIVATE fmt::fmt)
 
 add_library(graindrag_io STATIC

@@ -228,6 +228,7 @@ int run_command(const RunOptions& opt) {
                 write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", s));
             if (s % out.checkpoint_every == 0) {
                 sim.check_finite();
+                series.flush();  // on disk at least as far as the checkpoint (a resume truncates to it)
                 io::write_checkpoint(dir.checkpoint().string(), sim.checkpoint_state());
             }
             progress.update(s);

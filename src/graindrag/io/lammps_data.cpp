@@ -58,13 +58,17 @@ std::optional<long long> to_integer(std::string_view s) {
 
 /// A whole file and its lines without their terminators ('\r' of CRLF files removed too), as
 /// views into one buffer: a line costs 16 bytes instead of a string and its allocation, which
-/// for a 10⁶-grain file was most of the program's peak memory.
+/// for a 10⁶-grain file was most of the program's peak memory. Filled in place (`read_lines`):
+/// the views point into `text`, so a FileLines must not be copied or moved once filled.
 struct FileLines {
+    FileLines() = default;
+    FileLines(const FileLines&) = delete;  // the views would dangle (short texts live in the object)
+    FileLines& operator=(const FileLines&) = delete;
     std::string text;
     std::vector<std::string_view> lines;
 };
 
-FileLines read_lines(const std::string& path, std::string_view what) {
+void read_lines(const std::string& path, std::string_view what, FileLines& out) {
     std::ifstream is(path, std::ios::binary);
     if (!is) {
         std::error_code ec;
@@ -73,11 +77,11 @@ FileLines read_lines(const std::string& path, std::string_view what) {
                                   exists ? "permission denied or not a regular file"
                                          : "no such file"));
     }
-    FileLines out;
     std::ostringstream buffer;
     buffer << is.rdbuf();
     if (is.bad()) throw IoError(fmt::format("{}: read error", path));
     out.text = std::move(buffer).str();
+    out.lines.clear();
     const std::string_view all = out.text;
     std::size_t start = 0;
     while (start < all.size()) {
@@ -88,7 +92,6 @@ FileLines read_lines(const std::string& path, std::string_view what) {
         out.lines.push_back(line);
         start = end + 1;
     }
-    return out;
 }
 
 /// Parser of one data file; every error names path:line.
@@ -98,7 +101,7 @@ public:
         : path_(std::move(path)), periodic_y_(periodic_y) {}
 
     LoadedData read() {
-        file_ = read_lines(path_, "LAMMPS data file");
+        read_lines(path_, "LAMMPS data file", file_);
         if (file_.lines.empty()) fail_file("empty file, expected a LAMMPS data file");
         written_by_graindrag_ = file_.lines[0].find(kGeneratorTag) != std::string::npos;
         std::size_t i = parse_header();

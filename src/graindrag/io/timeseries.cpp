@@ -2,6 +2,8 @@
 // Timeseries CSV writer (io layer).
 #include "graindrag/io/timeseries.hpp"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
@@ -12,9 +14,14 @@ namespace graindrag::io {
 TimeseriesWriter::TimeseriesWriter(const std::string& path, bool append)
     : os_(path, append ? std::ios::app : std::ios::trunc), path_(path) {
     if (!os_) throw IoError(fmt::format("{}: cannot open for writing", path));
-    if (!append)
+    // A run killed before its first flush leaves an empty file: appending then needs the header.
+    std::error_code ec;
+    const bool empty = !append || std::filesystem::file_size(path, ec) == 0 || ec;
+    if (empty) {
         os_ << "step,t,x,y,theta,vx,vy,omega,fx,fy,torque,n_contacts,kinetic_energy,"
                "rotational_energy,max_overlap,n_grain_contacts\n";
+        os_.flush();
+    }
 }
 
 void TimeseriesWriter::write(const engine::Simulation& sim) {
