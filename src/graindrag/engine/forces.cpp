@@ -266,12 +266,22 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t i = disk_i[k], j = disk_j[k];
         chunk_springs[touching[k]] = spring[k];
+#if defined(__SSE2__)
+        // (F_x, F_y) as one 128-bit add to each disk: the same two additions, fewer µops.
+        const __m128d f = _mm_unpacklo_pd(_mm_load_sd(fx + k), _mm_load_sd(fy + k));
+        _mm_storeu_pd(&force[i].x, _mm_add_pd(_mm_loadu_pd(&force[i].x), f));
+#else
         force[i].x += fx[k];
         force[i].y += fy[k];
+#endif
         torque[i] += torque_i[k];
         if (j < row_end) {
+#if defined(__SSE2__)
+            _mm_storeu_pd(&force[j].x, _mm_sub_pd(_mm_loadu_pd(&force[j].x), f));
+#else
             force[j].x -= fx[k];
             force[j].y -= fy[k];
+#endif
             torque[j] += torque_j[k];
         } else {  // another block's disk, or a wall grain
             blk.spilled.push_back({j, -fx[k], -fy[k], torque_j[k]});
