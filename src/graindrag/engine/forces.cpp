@@ -105,6 +105,26 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
     }
 }
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+/// Eight differences of (x, y) records, xy[a(k)] − xy[b(k)] for k = 0…7, as an x vector and a
+/// y vector: sixteen 128-bit loads and a transposition. On this machine an AVX-512 gather costs
+/// more than the loads it replaces; the arithmetic is the scalar x_a − x_b, bit for bit.
+template <class IndexA, class IndexB>
+inline void xy_differences8(const double* xy, IndexA a, IndexB b, __m512d& dx, __m512d& dy) {
+    const auto diff = [&](std::size_t k) {
+        return _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{a(k)}), _mm_loadu_pd(xy + 2 * std::size_t{b(k)}));
+    };
+    const __m256d d01 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(0)), diff(1), 1);
+    const __m256d d23 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(2)), diff(3), 1);
+    const __m256d d45 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(4)), diff(5), 1);
+    const __m256d d67 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(6)), diff(7), 1);
+    const __m512d lo = _mm512_insertf64x4(_mm512_castpd256_pd512(d01), d23, 1);
+    const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(d45), d67, 1);
+    dx = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), hi);
+    dy = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), hi);
+}
+#endif
+
 /// v_i − v_j for the m contacts of a chunk, into contiguous arrays for the contact law. With
 /// AVX-512, eight contacts at a time from 128-bit (vx, vy) loads transposed into x and y
 /// vectors, as in the screening: plain loads, where the law's own loop would gather.
@@ -114,21 +134,12 @@ void relative_velocities(std::size_t m, const std::uint32_t* __restrict disk_i,
     std::size_t k = 0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     const double* v = &velocity[0].x;
-    const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
-    const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-    const auto diff = [&](std::size_t q) {
-        return _mm_sub_pd(_mm_loadu_pd(v + 2 * std::size_t{disk_i[q]}),
-                          _mm_loadu_pd(v + 2 * std::size_t{disk_j[q]}));
-    };
     for (; k + 8 <= m; k += 8) {
-        const __m256d d01 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k)), diff(k + 1), 1);
-        const __m256d d23 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k + 2)), diff(k + 3), 1);
-        const __m256d d45 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k + 4)), diff(k + 5), 1);
-        const __m256d d67 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(k + 6)), diff(k + 7), 1);
-        const __m512d lo = _mm512_insertf64x4(_mm512_castpd256_pd512(d01), d23, 1);
-        const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(d45), d67, 1);
-        _mm512_storeu_pd(dvx + k, _mm512_permutex2var_pd(lo, even, hi));
-        _mm512_storeu_pd(dvy + k, _mm512_permutex2var_pd(lo, odd, hi));
+        __m512d x, y;
+        xy_differences8(v, [&](std::size_t q) { return disk_i[k + q]; },
+                        [&](std::size_t q) { return disk_j[k + q]; }, x, y);
+        _mm512_storeu_pd(dvx + k, x);
+        _mm512_storeu_pd(dvy + k, y);
     }
 #endif
     for (; k < m; ++k) {
@@ -151,9 +162,9 @@ inline double distance2(Vec2 r) {
 
 /// Screen the candidate pairs [c0, c1): gather the touching ones by a branch-free compaction
 /// into contiguous arrays for the contact law (pair offset q = p − c0, disks, r_ij, |r_ij|²,
-/// spring), and forget the springs of the open ones. With AVX-512: eight pairs per iteration,
-/// compress-stores for the compaction (1.1–1.2× faster per step than the scalar loop, which
-/// remains for the tail and for other CPUs; the compiler's own gather loop without compress
+/// spring), and forget the springs of the open ones. With AVX-512: eight pairs per iteration
+/// without gathers, compress-stores for the compaction (the force pass 1.7× faster than with the
+/// scalar loop, which remains for the tail and for other CPUs; the compiler's own gather loop
 /// measured 1.6× slower than scalar).
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
@@ -170,34 +181,22 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     std::size_t p = c0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     {
-        // Eight pairs at a time: gathers of x, y, r, the minimum image by masked adds, and a
-        // compress-store of the touching lanes; bit for bit the arithmetic of the scalar loop.
+        // Eight pairs at a time: r_i − r_j from plain loads (xy_differences8), r_i + r_j from
+        // the list, the minimum image by masked adds, and a compress-store of the touching
+        // lanes; bit for bit the arithmetic of the scalar loop.
         static_assert(sizeof(Pair) == 8 && sizeof(Vec2) == 16);
         const double* xy = &position[0].x;
         const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
         const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
         const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
         const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-        const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
-        const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
         for (; p + 8 <= c1; p += 8) {
             const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
             const __m256i vi = _mm512_cvtepi64_epi32(ij);
             const __m256i vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
-            // r_i − r_j per lane as one 128-bit (x, y) subtraction, then transposed into an x and
-            // a y vector: 16 plain loads instead of four gathers.
-            const auto diff = [&](std::size_t k) {
-                const Pair pr = pairs[p + k];
-                return _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{pr.i}), _mm_loadu_pd(xy + 2 * std::size_t{pr.j}));
-            };
-            const __m256d d01 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(0)), diff(1), 1);
-            const __m256d d23 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(2)), diff(3), 1);
-            const __m256d d45 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(4)), diff(5), 1);
-            const __m256d d67 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(6)), diff(7), 1);
-            const __m512d lo = _mm512_insertf64x4(_mm512_castpd256_pd512(d01), d23, 1);
-            const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(d45), d67, 1);
-            __m512d dx = _mm512_permutex2var_pd(lo, even, hi);
-            __m512d dy = _mm512_permutex2var_pd(lo, odd, hi);
+            __m512d dx, dy;
+            xy_differences8(xy, [&](std::size_t k) { return pairs[p + k].i; },
+                            [&](std::size_t k) { return pairs[p + k].j; }, dx, dy);
             dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
             dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
             if (box.periodic_y) {
