@@ -11,7 +11,11 @@
 #include <random>
 #include <string>
 
+#include <vector>
+
+#include "graindrag/core/error.hpp"
 #include "graindrag/engine/state.hpp"
+#include "graindrag/engine/system_builder.hpp"
 
 namespace graindrag::support {
 
@@ -59,6 +63,33 @@ inline engine::State small_io_state(bool periodic_y, double lx = 12.3, double ly
     s.intruder.position = {3.0 * lx + 1.25, 0.5};  // three periods travelled
     s.intruder.angle = std::numbers::pi / 3.0;
     return s;
+}
+
+/// Every grain read back equals the state's disk, bit for bit.
+inline void expect_same_grains(const engine::State& s, const std::vector<engine::LoadedGrain>& g) {
+    ASSERT_EQ(g.size(), s.disks.size());
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        SCOPED_TRACE(i);
+        EXPECT_EQ(g[i].position.x, s.disks.position[i].x);
+        EXPECT_EQ(g[i].position.y, s.disks.position[i].y);
+        EXPECT_EQ(g[i].diameter, 2.0 * s.disks.radius[i]);
+        EXPECT_EQ(g[i].velocity.x, s.disks.velocity[i].x);
+        EXPECT_EQ(g[i].velocity.y, s.disks.velocity[i].y);
+        EXPECT_EQ(g[i].angular_velocity, s.disks.angular_velocity[i]);
+        EXPECT_EQ(g[i].fixed, s.disks.is_fixed(i));
+    }
+}
+
+/// The message of the IoError that f throws (a test failure if it throws none).
+template <class F>
+std::string io_error_of(F&& f) {
+    try {
+        f();
+    } catch (const IoError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no IoError thrown";
+    return {};
 }
 
 }  // namespace graindrag::support

@@ -46,6 +46,13 @@ State cluster(std::uint64_t seed) {
     s.disks = ordered;
     return s;
 }
+/// One force evaluation of `s` with the paper's parameters and a freshly built list.
+ForceStats forces_of(State& s) {
+    NeighborList list;
+    list.build(s.box, s.disks, s.intruder, 0.3);
+    ForceScratch scratch;
+    return compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
+}
 }  // namespace
 
 // Σ F = 0 and Σ (r × F + τ) = 0 over all bodies (grains, fixed grains, intruder) for one
@@ -96,10 +103,7 @@ TEST(Forces, GrainOnTiltedEllipseTorqueIncreasesTilt) {
             (deep ? lo : hi) = mid;
         }
         s.disks.add({hi, 0.0}, 1.0, false);
-        NeighborList list;
-        list.build(s.box, s.disks, s.intruder, 0.3);
-        ForceScratch scratch;
-        compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
+        forces_of(s);
         ASSERT_EQ(s.intruder.n_contacts, 1);
         EXPECT_LT(s.intruder.contact_force.x, 0.0);  // the grain resists the pull
         EXPECT_GT(s.intruder.contact_torque * tilt, 0.0) << "tilt " << tilt;
@@ -108,10 +112,7 @@ TEST(Forces, GrainOnTiltedEllipseTorqueIncreasesTilt) {
     State s = support::empty_state();
     s.intruder = support::fixed_intruder(7.5, 3.75, 0.0);
     s.disks.add({7.99, 0.0}, 1.0, false);
-    NeighborList list;
-    list.build(s.box, s.disks, s.intruder, 0.3);
-    ForceScratch scratch;
-    compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
+    forces_of(s);
     EXPECT_NEAR(s.intruder.contact_torque, 0.0, 1e-15);
 }
 
@@ -119,10 +120,7 @@ TEST(Forces, CentreInsideIntruderIsReported) {
     State s = support::empty_state();
     s.intruder = support::fixed_intruder(7.5, 3.75, 0.0);
     s.disks.add({7.0, 0.0}, 1.0, false);
-    NeighborList list;
-    list.build(s.box, s.disks, s.intruder, 0.3);
-    ForceScratch scratch;
-    const auto stats = compute_forces(support::paper_params(), s.box, s.disks, s.intruder, list, scratch);
+    const auto stats = forces_of(s);
     EXPECT_EQ(stats.inside_intruder, 0);
 }
 

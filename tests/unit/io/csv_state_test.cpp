@@ -14,37 +14,17 @@
 namespace graindrag::io {
 namespace {
 
+using support::expect_same_grains;
+using support::io_error_of;
 using support::small_io_state;
 
 class CsvStateTest : public support::TempDirTest {};
-
-template <class F>
-std::string io_error_of(F&& f) {
-    try {
-        f();
-    } catch (const IoError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no IoError thrown";
-    return {};
-}
 
 TEST_F(CsvStateTest, RoundTripIsExact) {
     const auto s = small_io_state(false);
     const auto path = file("grains.csv");
     write_csv_grains(path, s);
-    const auto g = read_csv_grains(path);
-    ASSERT_EQ(g.size(), s.disks.size());
-    for (std::size_t i = 0; i < g.size(); ++i) {
-        SCOPED_TRACE(i);
-        EXPECT_EQ(g[i].position.x, s.disks.position[i].x);
-        EXPECT_EQ(g[i].position.y, s.disks.position[i].y);
-        EXPECT_EQ(g[i].diameter, 2.0 * s.disks.radius[i]);
-        EXPECT_EQ(g[i].velocity.x, s.disks.velocity[i].x);
-        EXPECT_EQ(g[i].velocity.y, s.disks.velocity[i].y);
-        EXPECT_EQ(g[i].angular_velocity, s.disks.angular_velocity[i]);
-        EXPECT_EQ(g[i].fixed, s.disks.is_fixed(i));
-    }
+    expect_same_grains(s, read_csv_grains(path));
 }
 
 TEST_F(CsvStateTest, ColumnsInAnyOrderWithDefaultsCommentsAndCrlf) {
