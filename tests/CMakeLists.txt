@@ -9,6 +9,7 @@ add_executable(graindrag_unit_tests
   unit/contact/contact_force_test.cpp
   unit/engine/neighbor_list_test.cpp
   unit/engine/forces_test.cpp
+  unit/engine/integrator_test.cpp
   unit/io/lammps_data_test.cpp
   unit/io/csv_state_test.cpp
   unit/io/snapshot_writer_test.cpp

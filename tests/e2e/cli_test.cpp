@@ -162,9 +162,11 @@ TEST(Cli, InterruptedRunCheckpointsAndResumesIdentically) {
     const auto dir = scratch("sigint");
     // A gentle pull: in a 300-grain box the 15 d intruder nearly spans the bed, and at
     // F_drag = 0.1 the force chains to the walls reach the 0.2 d blow-up bound within 10^5 steps.
-    const std::string common = small + "--set intruder.drag_force=0.02 --set time.steps=100000 --set output.snapshot_every=0 ";
-    // Run under `timeout`, which sends SIGINT after 1.5 s; --preserve-status keeps our code.
-    const std::string cmd = "timeout --preserve-status -s INT 1.5 " + exe + " run " + common + "--out " +
+    // 2·10⁵ steps take 3–4 s here; at 10⁵ the run had become fast enough to finish before the
+    // signal and the test skipped.
+    const std::string common = small + "--set intruder.drag_force=0.02 --set time.steps=200000 --set output.snapshot_every=0 ";
+    // Run under `timeout`, which sends SIGINT after 0.8 s; --preserve-status keeps our code.
+    const std::string cmd = "timeout --preserve-status -s INT 0.8 " + exe + " run " + common + "--out " +
                             (dir / "b").string() + " > /dev/null 2> " + (dir / "err.txt").string();
     const int raw = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(raw));

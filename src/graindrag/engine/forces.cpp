@@ -61,6 +61,12 @@ BlockRange block_range(const NeighborList& list, std::size_t n_mobile, std::size
     return r;
 }
 
+/// The contact law runs over whole groups of this many contacts, the last one padded with
+/// harmless copies (pad_contacts): a fixed-length inner loop that the compiler turns into
+/// vector code without a scalar remainder. With ~20 contacts per chunk, GCC's own remainder
+/// loop ran about half of them one at a time.
+constexpr std::size_t law_lanes = 16;
+
 /// Contact law for the touching pairs [0, m) of one chunk: paper Eqs. (2)–(3). Lever arms end
 /// at the middle of the overlap, a_i = r_i − δ/2, a_j = r_j − δ/2 (a_i + a_j = |r_ij|), so
 /// Σ r×F + τ_i + τ_j = 0 exactly. With n = r_ij/|r_ij| (pointing to i) and t = ẑ × n:
@@ -243,6 +249,22 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     return m;
 }
 
+/// Fill the contacts [m, m rounded up to law_lanes) with a harmless one (disk 0 against itself
+/// at unit distance, no spring): the contact law computes them with the real ones, and the
+/// scatter, which stops at m, ignores them.
+std::size_t pad_contacts(std::size_t m, ForceBlock& blk) {
+    const std::size_t end = (m + law_lanes - 1) / law_lanes * law_lanes;
+    for (std::size_t k = m; k < end; ++k) {
+        blk.disk_i[k] = 0;
+        blk.disk_j[k] = 0;
+        blk.contact_dx[k] = 1.0;
+        blk.contact_dy[k] = 0.0;
+        blk.contact_dist2[k] = 1.0;
+        blk.spring[k] = 0.0;
+    }
+    return end;
+}
+
 /// Scatter the m contacts of a chunk in contact order (rows ascending): F to disk i, −F to
 /// disk j when j < row_end, else onto the block's spill list; the new springs back into the
 /// list; the block's largest overlap. Disk i gets its row's forces by plain read-modify-write:
@@ -306,10 +328,10 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.max_overlap = 0.0;
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
-    for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk);
+    for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk + law_lanes);
     for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
                     &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
-        v->resize(chunk);
+        v->resize(chunk + law_lanes);
     const Pair* pairs = list.pairs.data();
     double* spring_of = list.pair_spring.data();
     const Vec2* position = d.position.data();
@@ -343,9 +365,10 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         }
         const std::size_t m = screen_pairs(c0, c1, box, pairs, position,
                                            list.pair_contact_distance.data(), spring_of, blk);
-        relative_velocities(m, blk.disk_i.data(), blk.disk_j.data(), d.velocity.data(),
+        const std::size_t padded = pad_contacts(m, blk);
+        relative_velocities(padded, blk.disk_i.data(), blk.disk_j.data(), d.velocity.data(),
                             blk.dvx.data(), blk.dvy.data());
-        contact_law<ReducedMass>(m, law, dt, blk.disk_i.data(), blk.disk_j.data(),
+        contact_law<ReducedMass>(padded, law, dt, blk.disk_i.data(), blk.disk_j.data(),
                                  blk.contact_dx.data(), blk.contact_dy.data(),
                                  blk.contact_dist2.data(), blk.spring.data(), blk.dvx.data(),
                                  blk.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
@@ -413,7 +436,8 @@ std::size_t force_block_count(std::size_t n_mobile) {
 }
 
 ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
+                          Intruder& intruder, NeighborList& list, ForceScratch& scratch,
+                          bool mobile_forces_cleared) {
     const std::size_t n = disks.size();
     const std::size_t n_blocks = force_block_count(disks.n_mobile);
     // The list's per-pair arrays are public for the kernels; one edited by hand must stay whole.
@@ -425,12 +449,13 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
     scratch.blocks.resize(n_blocks);
     const bool reduced_mass = params.contact.damping == contact::DampingModel::reduced_mass;
     const auto n_signed = static_cast<std::ptrdiff_t>(n);
+    const auto first_to_clear = static_cast<std::ptrdiff_t>(mobile_forces_cleared ? disks.n_mobile : 0);
     const auto blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
 
 #pragma omp parallel if (n >= min_disks_for_threads)
     {
 #pragma omp for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n_signed; ++i) {
+        for (std::ptrdiff_t i = first_to_clear; i < n_signed; ++i) {
             disks.force[static_cast<std::size_t>(i)] = {};
             disks.torque[static_cast<std::size_t>(i)] = 0.0;
         }

@@ -74,9 +74,11 @@ std::size_t force_block_count(std::size_t n_mobile);
 /// its share through the block's spill list, applied after all blocks in block order. Every
 /// disk's force is thus a fixed sequence of additions: its own block's contacts in (i, j)
 /// order, then the spills in block order. The intruder's candidates follow, serially in
-/// candidate order.
+/// candidate order. `mobile_forces_cleared`: the mobile disks' forces and torques are already
+/// zero (kick_drift_disks leaves them so), and only the fixed grains' are cleared here.
 ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          Intruder& intruder, NeighborList& list, ForceScratch& scratch);
+                          Intruder& intruder, NeighborList& list, ForceScratch& scratch,
+                          bool mobile_forces_cleared = false);
 
 /// Elastic energy stored in the contacts: Σ ½ k_n δ² + ½ k_t ξ² over disk–disk and
 /// disk–intruder contacts (for the energy-conservation checks; O(pairs), not in the time loop).

@@ -5,6 +5,17 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <limits>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+// GCC 12 warns "(may be) used uninitialized" inside its own AVX-512 headers (the undefined
+// pass-through operand of the reductions and permutes): a known false positive.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 
 #include "graindrag/contact/basal_friction.hpp"
 
@@ -51,6 +62,8 @@ namespace {
 
 /// The fused kick-drift over disks [begin, end): a plain function of restrict pointers, so that
 /// the compiler knows the arrays do not overlap and vectorises without run-time alias checks.
+/// Leaves F = 0 and T = 0 behind (the forces are used up), which saves the force pass its own
+/// pass over the disks to clear them.
 /// `Kicks` = 2 applies the closing half kick of the previous step first (the same forces).
 /// `Friction` = false when μ_b g = 0: the friction update is then the identity and its square
 /// root and division per kick are skipped (results unchanged).
@@ -59,7 +72,7 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
                         double h, double mu_b_g, double dt, Vec2* __restrict position,
                         Vec2* __restrict velocity, double* __restrict angle,
                         double* __restrict omega, int* __restrict image_x,
-                        const Vec2* __restrict force, const double* __restrict torque,
+                        Vec2* __restrict force, double* __restrict torque,
                         const double* __restrict inv_mass, const double* __restrict inv_inertia,
                         const Vec2* __restrict reference) {
     // max of |Δr|² ≥ 0 taken on the bit patterns: for non-negative doubles integer order is
@@ -73,6 +86,9 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
             if constexpr (Friction) v = contact::apply_basal_friction(v, mu_b_g, h);
             w = w + h * inv_inertia[i] * torque[i];
         }
+        force[i].x = 0.0;  // used up: the force pass adds this step's contacts to zero
+        force[i].y = 0.0;
+        torque[i] = 0.0;
         velocity[i].x = v.x;  // component stores: GCC 12 does not vectorise struct stores
         velocity[i].y = v.y;
         omega[i] = w;
@@ -86,6 +102,110 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
     return std::bit_cast<double>(max_d2_bits);
 }
 
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)
+/// The same kick-drift as kick_drift_range, eight disks per iteration, written with AVX-512
+/// intrinsics on the (x, y) arrays as they lie in memory: a Vec2 array is a flat array of
+/// doubles, and one zmm holds four disks' (x, y). GCC's own vector loop spent most of its
+/// instructions de-interleaving the five Vec2 arrays into x and y vectors and back. Per-disk
+/// factors (h/m, |v|) are duplicated into both lanes of a disk; every lane then does the
+/// scalar loop's operations in its order (multiplies and adds, never fused: this file is built
+/// with -ffp-contract=off), so the result is the scalar one bit for bit, which the tail relies
+/// on. Returns the bit pattern of max |Δr|²; writes F = 0 and T = 0 behind itself.
+template <int Kicks, bool Friction>
+std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry::Box box,
+                               double h, double mu_b_g, double dt, double* __restrict position,
+                               double* __restrict velocity, double* __restrict angle,
+                               double* __restrict omega, int* __restrict image_x,
+                               double* __restrict force, double* __restrict torque,
+                               const double* __restrict inv_mass,
+                               const double* __restrict inv_inertia,
+                               const double* __restrict reference, std::ptrdiff_t& done) {
+    const __m512d vh = _mm512_set1_pd(h), vdt = _mm512_set1_pd(dt), zero = _mm512_setzero_pd();
+    const __m512d dv = _mm512_set1_pd(mu_b_g * h), one = _mm512_set1_pd(1.0);
+    // Per lane (x, y, x, y, ...): the box length and half length of that component. A wall
+    // direction gets an infinite half length, so that nothing wraps there.
+    const double inf = std::numeric_limits<double>::infinity();
+    const double hy = box.periodic_y ? 0.5 * box.length_y : inf;
+    const __m512d length = _mm512_setr_pd(box.length_x, box.length_y, box.length_x, box.length_y,
+                                          box.length_x, box.length_y, box.length_x, box.length_y);
+    const __m512d half = _mm512_setr_pd(0.5 * box.length_x, hy, 0.5 * box.length_x, hy,
+                                        0.5 * box.length_x, hy, 0.5 * box.length_x, hy);
+    const __m512d minus_half = _mm512_sub_pd(zero, half);
+    const __m512i lo_of = _mm512_setr_epi64(0, 0, 1, 1, 2, 2, 3, 3);
+    const __m512i hi_of = _mm512_setr_epi64(4, 4, 5, 5, 6, 6, 7, 7);
+    // Sum of a disk's two lanes in both of them: x*x + y*y for the x lane, y*y + x*x (equal).
+    const auto pair_sum = [](__m512d a) { return _mm512_add_pd(a, _mm512_permute_pd(a, 0x55)); };
+    __m512i max_bits = _mm512_setzero_si512();
+    std::ptrdiff_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+        const __m512d hm = _mm512_mul_pd(vh, _mm512_loadu_pd(inv_mass + i));  // h/m_i
+        const __m512d hm_lo = _mm512_permutexvar_pd(lo_of, hm), hm_hi = _mm512_permutexvar_pd(hi_of, hm);
+        const __m512d hi_torque = _mm512_mul_pd(_mm512_mul_pd(vh, _mm512_loadu_pd(inv_inertia + i)),
+                                                _mm512_loadu_pd(torque + i));
+        double* v_at = velocity + 2 * i;
+        double* f_at = force + 2 * i;
+        double* r_at = position + 2 * i;
+        const __m512d f_lo = _mm512_loadu_pd(f_at), f_hi = _mm512_loadu_pd(f_at + 8);
+        __m512d v_lo = _mm512_loadu_pd(v_at), v_hi = _mm512_loadu_pd(v_at + 8);
+        __m512d w = _mm512_loadu_pd(omega + i);
+        for (int kick = 0; kick < Kicks; ++kick) {
+            v_lo = _mm512_add_pd(v_lo, _mm512_mul_pd(hm_lo, f_lo));
+            v_hi = _mm512_add_pd(v_hi, _mm512_mul_pd(hm_hi, f_hi));
+            if constexpr (Friction) {  // contact::apply_basal_friction, lane by lane
+                const auto friction = [&](__m512d v) {
+                    const __m512d speed = _mm512_sqrt_pd(pair_sum(_mm512_mul_pd(v, v)));
+                    const __m512d keep = _mm512_maskz_sub_pd(_mm512_cmp_pd_mask(speed, dv, _CMP_GT_OQ),
+                                                             one, _mm512_div_pd(dv, speed));
+                    return _mm512_mul_pd(keep, v);
+                };
+                v_lo = friction(v_lo);
+                v_hi = friction(v_hi);
+            }
+            w = _mm512_add_pd(w, hi_torque);
+        }
+        _mm512_storeu_pd(v_at, v_lo);
+        _mm512_storeu_pd(v_at + 8, v_hi);
+        _mm512_storeu_pd(omega + i, w);
+        _mm512_storeu_pd(f_at, zero);
+        _mm512_storeu_pd(f_at + 8, zero);
+        _mm512_storeu_pd(torque + i, zero);
+        _mm512_storeu_pd(angle + i, _mm512_add_pd(_mm512_loadu_pd(angle + i), _mm512_mul_pd(vdt, w)));
+        // Drift and wrap (Box::wrap_once: r ≥ L/2 → r − L, r < −L/2 → r + L).
+        __mmask16 up = 0, down = 0;  // x lanes are the even bits
+        const auto drift = [&](__m512d r, __m512d v, int shift) {
+            r = _mm512_add_pd(r, _mm512_mul_pd(vdt, v));
+            const __mmask8 ge = _mm512_cmp_pd_mask(r, half, _CMP_GE_OQ);
+            const __mmask8 lt = _mm512_cmp_pd_mask(r, minus_half, _CMP_LT_OQ);
+            up |= static_cast<__mmask16>(ge << shift);
+            down |= static_cast<__mmask16>(lt << shift);
+            r = _mm512_mask_sub_pd(r, ge, r, length);
+            return _mm512_mask_add_pd(r, lt, r, length);
+        };
+        const __m512d r_lo = drift(_mm512_loadu_pd(r_at), v_lo, 0);
+        const __m512d r_hi = drift(_mm512_loadu_pd(r_at + 8), v_hi, 8);
+        _mm512_storeu_pd(r_at, r_lo);
+        _mm512_storeu_pd(r_at + 8, r_hi);
+        // image_x += shift of the x lanes (bits 0, 2, 4, ... of the masks).
+        const auto x_bits = [](__mmask16 m) { return static_cast<__mmask8>(_pext_u32(m, 0x5555u)); };
+        __m256i image = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(image_x + i));
+        image = _mm256_mask_add_epi32(image, x_bits(up), image, _mm256_set1_epi32(1));
+        image = _mm256_mask_sub_epi32(image, x_bits(down), image, _mm256_set1_epi32(1));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(image_x + i), image);
+        // |r − reference|² under the minimum image (Box::minimum_image_wrapped: strict >).
+        const auto displacement2 = [&](__m512d r, const double* ref) {
+            __m512d d = _mm512_sub_pd(r, _mm512_loadu_pd(ref));
+            d = _mm512_mask_sub_pd(d, _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ), d, length);
+            d = _mm512_mask_add_pd(d, _mm512_cmp_pd_mask(d, minus_half, _CMP_LT_OQ), d, length);
+            return _mm512_castpd_si512(pair_sum(_mm512_mul_pd(d, d)));
+        };
+        max_bits = _mm512_max_epi64(max_bits, displacement2(r_lo, reference + 2 * i));
+        max_bits = _mm512_max_epi64(max_bits, displacement2(r_hi, reference + 2 * i + 8));
+    }
+    done = i;
+    return _mm512_reduce_max_epi64(max_bits);
+}
+#endif
+
 }  // namespace
 
 double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
@@ -93,6 +213,8 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
     if (!disks.external_force.empty() || reference.size() < disks.n_mobile) {  // rare paths
         if (closing_kick_first) kick_disks(disks, h, mu_b_g);
         kick_disks(disks, h, mu_b_g);
+        std::fill_n(disks.force.begin(), disks.n_mobile, Vec2{});
+        std::fill_n(disks.torque.begin(), disks.n_mobile, 0.0);
         return drift_disks(box, disks, dt, reference);
     }
     const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
@@ -107,13 +229,29 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
         end = n * (tid + 1) / n_threads;
 #endif
         const bool friction = mu_b_g != 0.0;
+        std::int64_t max_bits = 0;
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)
+        {
+            const auto vector_range =
+                closing_kick_first ? (friction ? kick_drift_avx512<2, true> : kick_drift_avx512<2, false>)
+                                   : (friction ? kick_drift_avx512<1, true> : kick_drift_avx512<1, false>);
+            std::ptrdiff_t done = begin;
+            max_bits = vector_range(begin, end, box, h, mu_b_g, dt, &disks.position.data()->x,
+                                    &disks.velocity.data()->x, disks.angle.data(),
+                                    disks.angular_velocity.data(), disks.image_x.data(),
+                                    &disks.force.data()->x, disks.torque.data(), disks.inv_mass.data(),
+                                    disks.inv_inertia.data(), &reference.data()->x, done);
+            begin = done;  // the scalar loop below takes the remaining < 8 disks
+        }
+#endif
         const auto range = closing_kick_first ? (friction ? kick_drift_range<2, true> : kick_drift_range<2, false>)
                                               : (friction ? kick_drift_range<1, true> : kick_drift_range<1, false>);
-        max_d2 = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
+        const double tail = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
                                   disks.velocity.data(), disks.angle.data(),
                                   disks.angular_velocity.data(), disks.image_x.data(),
                                   disks.force.data(), disks.torque.data(), disks.inv_mass.data(),
                                   disks.inv_inertia.data(), reference.data());
+        max_d2 = std::bit_cast<double>(std::max(max_bits, std::bit_cast<std::int64_t>(tail)));
     }
     return max_d2;
 }

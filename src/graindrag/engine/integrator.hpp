@@ -23,7 +23,8 @@ double drift_disks(const geometry::Box& box, Disks& disks, double dt,
 /// The first half kick and the drift of a step in one pass over the disks (the same
 /// arithmetic as kick_disks then drift_disks, one trip through memory instead of two). With
 /// `closing_kick_first` the previous step's closing half kick comes first, in the same pass:
-/// kick_disks twice then drift_disks, bit for bit.
+/// kick_disks twice then drift_disks, bit for bit. The mobile disks' forces and torques are
+/// used up and left at zero, for compute_forces(..., mobile_forces_cleared = true).
 double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
                         double dt, const std::vector<Vec2>& reference,
                         bool closing_kick_first = false);

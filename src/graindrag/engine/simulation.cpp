@@ -30,8 +30,9 @@ Simulation::Simulation(const EngineParams& params, State state)
     }
 }
 
-void Simulation::evaluate_forces() {
-    stats_ = compute_forces(params_, state_.box, state_.disks, state_.intruder, list_, scratch_);
+void Simulation::evaluate_forces(bool mobile_forces_cleared) {
+    stats_ = compute_forces(params_, state_.box, state_.disks, state_.intruder, list_, scratch_,
+                            mobile_forces_cleared);
     if (stats_.inside_intruder >= 0)
         throw SimulationError(fmt::format(
             "step {}: the centre of grain {} is inside the intruder (overlap beyond a radius); "
@@ -65,7 +66,9 @@ void Simulation::run(std::uint64_t n_steps) {
         state_.time += dt;
         if (list_.stale(max_displacement2, d, state_.intruder))
             list_.build(state_.box, d, state_.intruder, params_.skin);
-        evaluate_forces();  // throws with the state at the end of this step's force evaluation
+        // kick_drift_disks left the mobile forces at zero. Throws with the state at the end
+        // of this step's force evaluation.
+        evaluate_forces(/*mobile_forces_cleared=*/true);
     }
     if (n_steps > 0) {
         kick_disks(d, h, mu_b_g);

@@ -50,7 +50,7 @@ public:
     }
 
 private:
-    void evaluate_forces();
+    void evaluate_forces(bool mobile_forces_cleared = false);
     EngineParams params_;
     State state_;
     NeighborList list_;
