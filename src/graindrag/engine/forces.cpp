@@ -166,22 +166,33 @@ inline double distance2(Vec2 r) {
 #endif
 }
 
-/// Screen the candidate pairs [c0, c1): gather the touching ones by a branch-free compaction
-/// into contiguous arrays for the contact law (pair offset q = p − c0, disks, r_ij, |r_ij|²,
-/// spring), and forget the springs of the open ones. With AVX-512: eight pairs per iteration
-/// without gathers, compress-stores for the compaction (the force pass 1.7× faster than with the
-/// scalar loop, which remains for the tail and for other CPUs; the compiler's own gather loop
-/// measured 1.6× slower than scalar).
+/// Screen the candidate pairs [c0, c1): find the touching ones (branch-free), write the offsets
+/// q = p − c0 of those into `touching`, and forget the springs of the open pairs. Returns the
+/// number of touching pairs. Two ways to hand the contact law its data, the same numbers bit
+/// for bit, chosen per block by how many of its pairs touched at the last evaluation:
+///  - `Compact` = true (dense contacts, e.g. the paper's bed at rest, ~45% of pairs): the
+///    disks, r_ij, |r_ij|² and spring of each touching pair are compress-stored into the
+///    contiguous contact arrays here, eight pairs at a time;
+///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): r_ij and |r_ij|² of every
+///    pair go to the chunk's per-pair arrays by plain stores at offset q, only q is
+///    compress-stored, and gather_contacts copies the rest for the touching pairs alone.
+///    Seven compress-stores per eight pairs cost more than that (1.05× the whole step there).
+/// With AVX-512: eight pairs per iteration without gathers; the scalar loop remains for the
+/// tail and for other CPUs.
+template <bool Compact>
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
                          const double* __restrict contact_distance, double* __restrict spring_of,
                          ForceBlock& out) {
     std::uint32_t* __restrict touching = out.touching.data();
+    double* __restrict pair_dx = out.pair_dx.data();
+    double* __restrict pair_dy = out.pair_dy.data();
+    double* __restrict pair_dist2 = out.pair_dist2.data();
     std::uint32_t* __restrict disk_i = out.disk_i.data();
     std::uint32_t* __restrict disk_j = out.disk_j.data();
     double* __restrict dx_out = out.contact_dx.data();
     double* __restrict dy_out = out.contact_dy.data();
-    double* __restrict dist2 = out.contact_dist2.data();
+    double* __restrict dist2_out = out.contact_dist2.data();
     double* __restrict spring = out.spring.data();
     std::size_t m = 0;
     std::size_t p = c0;
@@ -189,7 +200,7 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     {
         // Eight pairs at a time: r_i − r_j from plain loads (xy_differences8), r_i + r_j from
         // the list, the minimum image by masked adds, and a compress-store of the touching
-        // lanes; bit for bit the arithmetic of the scalar loop.
+        // offsets; bit for bit the arithmetic of the scalar loop.
         static_assert(sizeof(Pair) == 8 && sizeof(Vec2) == 16);
         const double* xy = &position[0].x;
         const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
@@ -197,9 +208,6 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
         const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
         for (; p + 8 <= c1; p += 8) {
-            const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
-            const __m256i vi = _mm512_cvtepi64_epi32(ij);
-            const __m256i vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
             __m512d dx, dy;
             xy_differences8(xy, [&](std::size_t k) { return pairs[p + k].i; },
                             [&](std::size_t k) { return pairs[p + k].j; }, dx, dy);
@@ -212,16 +220,25 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
             const __m512d sum_r = _mm512_loadu_pd(contact_distance + p);
             const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
             const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(sum_r, sum_r), _CMP_LT_OQ);
+            const std::size_t q = p - c0;
             const __m512d xi = _mm512_loadu_pd(spring_of + p);
             _mm512_storeu_pd(spring_of + p, _mm512_maskz_mov_pd(touch, xi));
-            const __m256i q = _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(p - c0)));
-            _mm256_mask_compressstoreu_epi32(touching + m, touch, q);
-            _mm256_mask_compressstoreu_epi32(disk_i + m, touch, vi);
-            _mm256_mask_compressstoreu_epi32(disk_j + m, touch, vj);
-            _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
-            _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
-            _mm512_mask_compressstoreu_pd(dist2 + m, touch, d2);
-            _mm512_mask_compressstoreu_pd(spring + m, touch, xi);
+            _mm256_mask_compressstoreu_epi32(
+                touching + m, touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q))));
+            if constexpr (Compact) {
+                const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
+                _mm256_mask_compressstoreu_epi32(disk_i + m, touch, _mm512_cvtepi64_epi32(ij));
+                _mm256_mask_compressstoreu_epi32(disk_j + m, touch,
+                                                 _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32)));
+                _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
+                _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
+                _mm512_mask_compressstoreu_pd(dist2_out + m, touch, d2);
+                _mm512_mask_compressstoreu_pd(spring + m, touch, xi);
+            } else {
+                _mm512_storeu_pd(pair_dx + q, dx);
+                _mm512_storeu_pd(pair_dy + q, dy);
+                _mm512_storeu_pd(pair_dist2 + q, d2);
+            }
             m += static_cast<std::size_t>(__builtin_popcount(touch));
         }
     }
@@ -232,14 +249,21 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const double sum_r = contact_distance[p];
         const double d2 = distance2(r_ij);
         const bool touch = d2 < sum_r * sum_r;
+        const std::size_t q = p - c0;
         const double xi = spring_of[p];
-        touching[m] = static_cast<std::uint32_t>(p - c0);
-        disk_i[m] = pr.i;
-        disk_j[m] = pr.j;
-        dx_out[m] = r_ij.x;
-        dy_out[m] = r_ij.y;
-        dist2[m] = d2;
-        spring[m] = xi;
+        if constexpr (Compact) {
+            disk_i[m] = pr.i;
+            disk_j[m] = pr.j;
+            dx_out[m] = r_ij.x;
+            dy_out[m] = r_ij.y;
+            dist2_out[m] = d2;
+            spring[m] = xi;
+        } else {
+            pair_dx[q] = r_ij.x;
+            pair_dy[q] = r_ij.y;
+            pair_dist2[q] = d2;
+        }
+        touching[m] = static_cast<std::uint32_t>(q);
         m += touch ? 1 : 0;
         // Keep or clear the spring with a bit mask: GCC compiles `touch ? xi : 0.0` into a
         // conditional store whose branch mispredicts on every third pair or so.
@@ -247,6 +271,33 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         spring_of[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(xi) & keep);
     }
     return m;
+}
+
+/// Copy what the contact law needs of the m touching pairs of the chunk starting at pair c0
+/// into contiguous arrays: disks, r_ij, |r_ij|², spring (one scalar pass over the contacts
+/// only; after screen_pairs<false>).
+void gather_contacts(std::size_t m, std::size_t c0, const Pair* __restrict pairs,
+                     const double* __restrict spring_of, ForceBlock& blk) {
+    const std::uint32_t* __restrict touching = blk.touching.data();
+    const double* __restrict pair_dx = blk.pair_dx.data();
+    const double* __restrict pair_dy = blk.pair_dy.data();
+    const double* __restrict pair_dist2 = blk.pair_dist2.data();
+    std::uint32_t* __restrict disk_i = blk.disk_i.data();
+    std::uint32_t* __restrict disk_j = blk.disk_j.data();
+    double* __restrict dx = blk.contact_dx.data();
+    double* __restrict dy = blk.contact_dy.data();
+    double* __restrict dist2 = blk.contact_dist2.data();
+    double* __restrict spring = blk.spring.data();
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t q = touching[k];
+        const Pair pr = pairs[c0 + q];
+        disk_i[k] = pr.i;
+        disk_j[k] = pr.j;
+        dx[k] = pair_dx[q];
+        dy[k] = pair_dy[q];
+        dist2[k] = pair_dist2[q];
+        spring[k] = spring_of[c0 + q];
+    }
 }
 
 /// Fill the contacts [m, m rounded up to law_lanes) with a harmless one (disk 0 against itself
@@ -324,11 +375,17 @@ template <bool ReducedMass>
 void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
                 Disks& d, NeighborList& list, const BlockRange& range, ForceBlock& blk) {
     constexpr std::size_t chunk = ForceBlock::chunk;
+    // Compact in the screening where more than 30% of this block's pairs touched last time
+    // (the break-even measured between the two screen_pairs variants). Speed only: both give
+    // the same contact arrays.
+    const bool compact = 10 * blk.n_contacts > 3 * blk.n_pairs;
+    blk.n_pairs = range.pair_end - range.pair_begin;
     blk.spilled.clear();
     blk.max_overlap = 0.0;
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
     for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk + law_lanes);
+    for (auto* v : {&blk.pair_dx, &blk.pair_dy, &blk.pair_dist2}) v->resize(chunk);
     for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
                     &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
         v->resize(chunk + law_lanes);
@@ -363,8 +420,14 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                 if (own) __builtin_prefetch(torque + prefetched, 1, 3);
             }
         }
-        const std::size_t m = screen_pairs(c0, c1, box, pairs, position,
-                                           list.pair_contact_distance.data(), spring_of, blk);
+        const double* contact_distance = list.pair_contact_distance.data();
+        std::size_t m = 0;
+        if (compact) {
+            m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
+        } else {
+            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
+            gather_contacts(m, c0, pairs, spring_of, blk);
+        }
         const std::size_t padded = pad_contacts(m, blk);
         relative_velocities(padded, blk.disk_i.data(), blk.disk_j.data(), d.velocity.data(),
                             blk.dvx.data(), blk.dvy.data());
@@ -421,6 +484,7 @@ std::size_t ForceScratch::memory_bytes() const {
     std::size_t bytes = heap_bytes(blocks) + heap_bytes(intruder_force) + heap_bytes(intruder_torque);
     for (const ForceBlock& b : blocks)
         bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
+                 heap_bytes(b.pair_dx) + heap_bytes(b.pair_dy) + heap_bytes(b.pair_dist2) +
                  heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
                  heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
                  heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled);

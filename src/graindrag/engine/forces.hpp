@@ -34,6 +34,8 @@ struct SpilledForce {
 /// Cache-line aligned: neighbouring blocks belong to different threads.
 struct alignas(64) ForceBlock {
     static constexpr std::size_t chunk = 256;  ///< pairs screened before their contacts run
+    /// r_ij and |r_ij|² of every pair of the chunk, at the pair's offset in it.      [d, d²]
+    std::vector<double> pair_dx, pair_dy, pair_dist2;
     // One entry per touching pair k of the current chunk (structure of arrays, so that the
     // contact law runs as one vector loop):
     std::vector<std::uint32_t> touching;        ///< its pair's offset in the chunk
@@ -47,7 +49,8 @@ struct alignas(64) ForceBlock {
     std::vector<SpilledForce> spilled;
     double max_overlap = 0.0;
     std::int64_t max_overlap_disk = -1;
-    std::size_t n_contacts = 0;
+    std::size_t n_contacts = 0;  ///< touching pairs of the block at the last evaluation
+    std::size_t n_pairs = 0;     ///< its candidate pairs then
 };
 
 /// Scratch reused across steps (no allocation per step once sized).

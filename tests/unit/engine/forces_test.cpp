@@ -177,3 +177,52 @@ TEST(Forces, ResultDoesNotDependOnChunkAlignment) {
         }
     }
 }
+
+// The screening hands the contact law its data in one of two ways, chosen per block from the
+// share of touching pairs at the previous evaluation (compress-stored at once, or gathered for
+// the touching pairs afterwards). Both must give the same forces, springs and statistics, bit
+// for bit, in a dense bed (~45% of pairs touch) and in a sparse one.
+TEST(Forces, BothScreeningPathsGiveTheSameResult) {
+    for (const double dilation : {1.0, 1.01}) {
+        SystemParams sys{.n_grains = 3000};
+        State s = build_packed_state(sys, IntruderParams{.present = false},
+                                     PackingParams{.seed = 9, .velocity_spread = 0.02});
+        // A sparser bed: the same grains, moved apart.
+        for (Vec2& r : s.disks.position) r = dilation * r;
+        s.box.length_x *= dilation;
+        s.box.length_y *= dilation;
+        auto params = support::paper_params();
+        Simulation warm(params, s);
+        warm.run(30);
+        const State start = warm.checkpoint_state();
+        std::vector<ForceStats> stats;
+        std::vector<State> after;
+        std::vector<std::vector<SpringRecord>> springs;
+        for (const bool compact : {false, true}) {
+            NeighborList list;
+            list.build(start.box, start.disks, start.intruder, 0.3);
+            list.set_springs(start.springs);
+            State st = start;
+            ForceScratch scratch;
+            scratch.blocks.resize(force_block_count(st.disks.n_mobile));
+            for (ForceBlock& b : scratch.blocks) {  // the previous evaluation's share, faked
+                b.n_pairs = 10;
+                b.n_contacts = compact ? 10 : 0;
+            }
+            stats.push_back(compute_forces(params, st.box, st.disks, st.intruder, list, scratch));
+            after.push_back(st);
+            springs.push_back(list.springs());
+        }
+        ASSERT_GT(stats[0].n_contacts, 100u);
+        EXPECT_EQ(stats[0].n_contacts, stats[1].n_contacts);
+        EXPECT_EQ(stats[0].max_overlap, stats[1].max_overlap);
+        EXPECT_EQ(stats[0].max_overlap_disk, stats[1].max_overlap_disk);
+        for (std::size_t i = 0; i < start.disks.size(); ++i) {
+            ASSERT_EQ(after[0].disks.force[i], after[1].disks.force[i]) << "disk " << i;
+            ASSERT_EQ(after[0].disks.torque[i], after[1].disks.torque[i]) << "disk " << i;
+        }
+        ASSERT_EQ(springs[0].size(), springs[1].size());
+        for (std::size_t k = 0; k < springs[0].size(); ++k)
+            EXPECT_EQ(springs[0][k].spring, springs[1][k].spring) << k;
+    }
+}
