@@ -399,25 +399,29 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     // Software prefetch of the disks ahead of the rows in work. The partners j of row i lie up
     // to a strip of the space-filling numbering ahead of i, so they are first touched by a
     // gather, which the hardware prefetchers do not anticipate; in large beds (beyond the
-    // caches) every such gather waited on memory.
-    constexpr std::uint32_t lookahead = 1024;  // disks ahead of the current row
-    std::uint32_t prefetched = range.row_begin;
+    // caches) every such gather waited on memory. In a bed whose disks fit in the core's L2
+    // cache the prefetches only cost instructions (4% of the step at N = 10⁴): skipped there.
+    constexpr std::uint32_t lookahead = 1024;        // disks ahead of the current row
+    constexpr std::size_t min_disks_to_prefetch = 16384;
     const auto n_disks = static_cast<std::uint32_t>(d.size());
+    std::uint32_t prefetched = d.size() >= min_disks_to_prefetch ? range.row_begin : n_disks;
     for (std::size_t c0 = range.pair_begin; c0 < range.pair_end; c0 += chunk) {
         const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
         const std::uint32_t ahead = std::min(pairs[c1 - 1].i + lookahead, n_disks);
-        for (; prefetched < ahead; prefetched += 4) {  // 4 disks per 64-byte line of Vec2
+        for (; prefetched < ahead; prefetched += 8) {  // 8 disks: 1 line of double, 2 of Vec2
+            __builtin_prefetch(position + prefetched, 0, 3);
+            __builtin_prefetch(position + prefetched + 4, 0, 3);
+            __builtin_prefetch(d.velocity.data() + prefetched, 0, 3);
+            __builtin_prefetch(d.velocity.data() + prefetched + 4, 0, 3);
+            __builtin_prefetch(radius + prefetched, 0, 3);
+            __builtin_prefetch(d.angular_velocity.data() + prefetched, 0, 3);
+            __builtin_prefetch(d.inv_mass.data() + prefetched, 0, 3);
             // Forces are prefetched for writing only inside the block: a write prefetch of the
             // next block's lines would pull them away from the thread that owns them.
-            const bool own = prefetched < range.row_end;
-            __builtin_prefetch(position + prefetched, 0, 3);
-            __builtin_prefetch(d.velocity.data() + prefetched, 0, 3);
-            if (own) __builtin_prefetch(force + prefetched, 1, 3);
-            if (prefetched % 8 == 0) {  // 8 disks per line of double
-                __builtin_prefetch(radius + prefetched, 0, 3);
-                __builtin_prefetch(d.angular_velocity.data() + prefetched, 0, 3);
-                __builtin_prefetch(d.inv_mass.data() + prefetched, 0, 3);
-                if (own) __builtin_prefetch(torque + prefetched, 1, 3);
+            if (prefetched < range.row_end) {
+                __builtin_prefetch(force + prefetched, 1, 3);
+                __builtin_prefetch(force + prefetched + 4, 1, 3);
+                __builtin_prefetch(torque + prefetched, 1, 3);
             }
         }
         const double* contact_distance = list.pair_contact_distance.data();
