@@ -173,10 +173,10 @@ inline double distance2(Vec2 r) {
 ///  - `Compact` = true (dense contacts, e.g. the paper's bed at rest, ~45% of pairs): the
 ///    disks, r_ij, |r_ij|² and spring of each touching pair are compress-stored into the
 ///    contiguous contact arrays here, eight pairs at a time;
-///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): r_ij and |r_ij|² of every
-///    pair go to the chunk's per-pair arrays by plain stores at offset q, only q is
-///    compress-stored, and gather_contacts copies the rest for the touching pairs alone.
-///    Seven compress-stores per eight pairs cost more than that (1.05× the whole step there).
+///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): only q is compress-stored,
+///    and gather_contacts recomputes r_ij and |r_ij|² and copies the rest for the touching pairs
+///    alone. Seven compress-stores per eight pairs cost more than that (1.1× the whole step
+///    there), and so did three plain stores per pair of r_ij and |r_ij|² (1.03×).
 /// With AVX-512: eight pairs per iteration without gathers; the scalar loop remains for the
 /// tail and for other CPUs.
 template <bool Compact>
@@ -185,9 +185,6 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
                          const double* __restrict contact_distance, double* __restrict spring_of,
                          ForceBlock& out) {
     std::uint32_t* __restrict touching = out.touching.data();
-    double* __restrict pair_dx = out.pair_dx.data();
-    double* __restrict pair_dy = out.pair_dy.data();
-    double* __restrict pair_dist2 = out.pair_dist2.data();
     std::uint32_t* __restrict disk_i = out.disk_i.data();
     std::uint32_t* __restrict disk_j = out.disk_j.data();
     double* __restrict dx_out = out.contact_dx.data();
@@ -234,10 +231,6 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
                 _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
                 _mm512_mask_compressstoreu_pd(dist2_out + m, touch, d2);
                 _mm512_mask_compressstoreu_pd(spring + m, touch, xi);
-            } else {
-                _mm512_storeu_pd(pair_dx + q, dx);
-                _mm512_storeu_pd(pair_dy + q, dy);
-                _mm512_storeu_pd(pair_dist2 + q, d2);
             }
             m += static_cast<std::size_t>(__builtin_popcount(touch));
         }
@@ -258,10 +251,6 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
             dy_out[m] = r_ij.y;
             dist2_out[m] = d2;
             spring[m] = xi;
-        } else {
-            pair_dx[q] = r_ij.x;
-            pair_dy[q] = r_ij.y;
-            pair_dist2[q] = d2;
         }
         touching[m] = static_cast<std::uint32_t>(q);
         m += touch ? 1 : 0;
@@ -274,14 +263,12 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
 }
 
 /// Copy what the contact law needs of the m touching pairs of the chunk starting at pair c0
-/// into contiguous arrays: disks, r_ij, |r_ij|², spring (one scalar pass over the contacts
-/// only; after screen_pairs<false>).
-void gather_contacts(std::size_t m, std::size_t c0, const Pair* __restrict pairs,
+/// into contiguous arrays: disks, r_ij and |r_ij|² (recomputed with the screening's
+/// arithmetic), spring. One scalar pass over the contacts only; after screen_pairs<false>.
+void gather_contacts(std::size_t m, std::size_t c0, const geometry::Box box,
+                     const Pair* __restrict pairs, const Vec2* __restrict position,
                      const double* __restrict spring_of, ForceBlock& blk) {
     const std::uint32_t* __restrict touching = blk.touching.data();
-    const double* __restrict pair_dx = blk.pair_dx.data();
-    const double* __restrict pair_dy = blk.pair_dy.data();
-    const double* __restrict pair_dist2 = blk.pair_dist2.data();
     std::uint32_t* __restrict disk_i = blk.disk_i.data();
     std::uint32_t* __restrict disk_j = blk.disk_j.data();
     double* __restrict dx = blk.contact_dx.data();
@@ -293,9 +280,10 @@ void gather_contacts(std::size_t m, std::size_t c0, const Pair* __restrict pairs
         const Pair pr = pairs[c0 + q];
         disk_i[k] = pr.i;
         disk_j[k] = pr.j;
-        dx[k] = pair_dx[q];
-        dy[k] = pair_dy[q];
-        dist2[k] = pair_dist2[q];
+        const Vec2 r_ij = box.minimum_image_wrapped(position[pr.i], position[pr.j]);
+        dx[k] = r_ij.x;
+        dy[k] = r_ij.y;
+        dist2[k] = distance2(r_ij);  // as screen_pairs found it, bit for bit
         spring[k] = spring_of[c0 + q];
     }
 }
@@ -385,7 +373,6 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
     for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk + law_lanes);
-    for (auto* v : {&blk.pair_dx, &blk.pair_dy, &blk.pair_dist2}) v->resize(chunk);
     for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
                     &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
         v->resize(chunk + law_lanes);
@@ -430,7 +417,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
             m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
         } else {
             m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
-            gather_contacts(m, c0, pairs, spring_of, blk);
+            gather_contacts(m, c0, box, pairs, position, spring_of, blk);
         }
         const std::size_t padded = pad_contacts(m, blk);
         relative_velocities(padded, blk.disk_i.data(), blk.disk_j.data(), d.velocity.data(),
@@ -488,7 +475,6 @@ std::size_t ForceScratch::memory_bytes() const {
     std::size_t bytes = heap_bytes(blocks) + heap_bytes(intruder_force) + heap_bytes(intruder_torque);
     for (const ForceBlock& b : blocks)
         bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
-                 heap_bytes(b.pair_dx) + heap_bytes(b.pair_dy) + heap_bytes(b.pair_dist2) +
                  heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
                  heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
                  heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled);

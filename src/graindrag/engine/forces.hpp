@@ -34,8 +34,6 @@ struct SpilledForce {
 /// Cache-line aligned: neighbouring blocks belong to different threads.
 struct alignas(64) ForceBlock {
     static constexpr std::size_t chunk = 1024;  ///< pairs screened before their contacts run
-    /// r_ij and |r_ij|² of every pair of the chunk, at the pair's offset in it.      [d, d²]
-    std::vector<double> pair_dx, pair_dy, pair_dist2;
     // One entry per touching pair k of the current chunk (structure of arrays, so that the
     // contact law runs as one vector loop):
     std::vector<std::uint32_t> touching;        ///< its pair's offset in the chunk
