@@ -489,41 +489,54 @@ std::size_t force_block_count(std::size_t n_mobile) {
     return blocks;
 }
 
-ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          Intruder& intruder, NeighborList& list, ForceScratch& scratch,
-                          bool mobile_forces_cleared) {
-    const std::size_t n = disks.size();
-    const std::size_t n_blocks = force_block_count(disks.n_mobile);
+void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& scratch) {
     // The list's per-pair arrays are public for the kernels; one edited by hand must stay whole.
     if (list.pair_spring.size() != list.pairs.size() ||
         list.pair_contact_distance.size() != list.pairs.size())
         throw SimulationError(fmt::format(
             "neighbour list out of step: {} pairs, {} springs, {} contact distances",
             list.pairs.size(), list.pair_spring.size(), list.pair_contact_distance.size()));
-    scratch.blocks.resize(n_blocks);
+    scratch.blocks.resize(force_block_count(disks.n_mobile));
+}
+
+void clear_fixed_forces(Disks& disks) {
+    std::fill(disks.force.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile), disks.force.end(), Vec2{});
+    std::fill(disks.torque.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile), disks.torque.end(), 0.0);
+}
+
+void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                         NeighborList& list, ForceScratch& scratch) {
+    const std::size_t n_blocks = scratch.blocks.size();
     const bool reduced_mass = params.contact.damping == contact::DampingModel::reduced_mass;
-    const auto n_signed = static_cast<std::ptrdiff_t>(n);
-    const auto first_to_clear = static_cast<std::ptrdiff_t>(mobile_forces_cleared ? disks.n_mobile : 0);
     const auto blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
-
-#pragma omp parallel if (n >= min_disks_for_threads)
-    {
 #pragma omp for schedule(static)
-        for (std::ptrdiff_t i = first_to_clear; i < n_signed; ++i) {
-            disks.force[static_cast<std::size_t>(i)] = {};
-            disks.torque[static_cast<std::size_t>(i)] = 0.0;
-        }
-#pragma omp for schedule(static)
-        for (std::ptrdiff_t b = 0; b < blocks_signed; ++b) {
-            const auto bu = static_cast<std::size_t>(b);
-            const BlockRange range = block_range(list, disks.n_mobile, n_blocks, bu);
-            if (reduced_mass)
-                disk_block<true>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
-            else
-                disk_block<false>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
-        }
+    for (std::ptrdiff_t b = 0; b < blocks_signed; ++b) {
+        const auto bu = static_cast<std::size_t>(b);
+        const BlockRange range = block_range(list, disks.n_mobile, n_blocks, bu);
+        if (reduced_mass)
+            disk_block<true>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
+        else
+            disk_block<false>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
     }
+}
 
+ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                          Intruder& intruder, NeighborList& list, ForceScratch& scratch,
+                          bool mobile_forces_cleared) {
+    prepare_forces(disks, list, scratch);
+    if (mobile_forces_cleared) {
+        clear_fixed_forces(disks);  // a few hundred wall grains: no barrier for them
+    } else {
+        std::fill(disks.force.begin(), disks.force.end(), Vec2{});
+        std::fill(disks.torque.begin(), disks.torque.end(), 0.0);
+    }
+#pragma omp parallel if (disks.size() >= min_disks_for_threads)
+    disk_forces_of_team(params, box, disks, list, scratch);
+    return finish_forces(params, box, disks, intruder, list, scratch);
+}
+
+ForceStats finish_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                         Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
     ForceStats stats;
     MaxOverlap global_max;
     // The spills, in block order. Their targets are scattered over the whole bed and, beyond the

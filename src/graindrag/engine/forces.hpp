@@ -81,6 +81,23 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
                           Intruder& intruder, NeighborList& list, ForceScratch& scratch,
                           bool mobile_forces_cleared = false);
 
+/// compute_forces in its parts, for a time loop that runs the disk–disk pass inside a team of
+/// threads it has already started (Simulation::run: one parallel region per step instead of
+/// two; a fork-join costs ~3 µs on two cores). In order:
+///  - prepare_forces (serial): checks the list, sizes the blocks;
+///  - the forces of the fixed grains cleared (clear_fixed_forces) and those of the mobile disks
+///    too (kick_drift_disks leaves them so);
+///  - disk_forces_of_team, called by every thread of the team (an orphaned `omp for` over the
+///    blocks; outside a parallel region one thread does all blocks);
+///  - finish_forces (serial): the spills, the intruder, the statistics.
+/// The result is compute_forces's, bit for bit.
+void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& scratch);
+void clear_fixed_forces(Disks& disks);
+void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                         NeighborList& list, ForceScratch& scratch);
+ForceStats finish_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                         Intruder& intruder, NeighborList& list, ForceScratch& scratch);
+
 /// Elastic energy stored in the contacts: Σ ½ k_n δ² + ½ k_t ξ² over disk–disk and
 /// disk–intruder contacts (for the energy-conservation checks; O(pairs), not in the time loop).
 double contact_potential_energy(const EngineParams& params, const geometry::Box& box,

@@ -208,51 +208,59 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
 
 }  // namespace
 
+bool kick_drift_has_team_path(const Disks& disks, const std::vector<Vec2>& reference) {
+    return disks.external_force.empty() && reference.size() >= disks.n_mobile;
+}
+
+double kick_drift_disks_of_thread(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
+                                  double dt, const std::vector<Vec2>& reference,
+                                  bool closing_kick_first) {
+    const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
+    std::ptrdiff_t begin = 0, end = n;
+#ifdef GRAINDRAG_OPENMP
+    const auto tid = static_cast<std::ptrdiff_t>(omp_get_thread_num());
+    const auto n_threads = static_cast<std::ptrdiff_t>(omp_get_num_threads());
+    begin = n * tid / n_threads;
+    end = n * (tid + 1) / n_threads;
+#endif
+    const bool friction = mu_b_g != 0.0;
+    std::int64_t max_bits = 0;
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)
+    {
+        const auto vector_range =
+            closing_kick_first ? (friction ? kick_drift_avx512<2, true> : kick_drift_avx512<2, false>)
+                               : (friction ? kick_drift_avx512<1, true> : kick_drift_avx512<1, false>);
+        std::ptrdiff_t done = begin;
+        max_bits = vector_range(begin, end, box, h, mu_b_g, dt, &disks.position.data()->x,
+                                &disks.velocity.data()->x, disks.angle.data(),
+                                disks.angular_velocity.data(), disks.image_x.data(),
+                                &disks.force.data()->x, disks.torque.data(), disks.inv_mass.data(),
+                                disks.inv_inertia.data(), &reference.data()->x, done);
+        begin = done;  // the scalar loop below takes the remaining < 8 disks
+    }
+#endif
+    const auto range = closing_kick_first ? (friction ? kick_drift_range<2, true> : kick_drift_range<2, false>)
+                                          : (friction ? kick_drift_range<1, true> : kick_drift_range<1, false>);
+    const double tail = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
+                              disks.velocity.data(), disks.angle.data(),
+                              disks.angular_velocity.data(), disks.image_x.data(),
+                              disks.force.data(), disks.torque.data(), disks.inv_mass.data(),
+                              disks.inv_inertia.data(), reference.data());
+    return std::bit_cast<double>(std::max(max_bits, std::bit_cast<std::int64_t>(tail)));
+}
+
 double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
                         double dt, const std::vector<Vec2>& reference, bool closing_kick_first) {
-    if (!disks.external_force.empty() || reference.size() < disks.n_mobile) {  // rare paths
+    if (!kick_drift_has_team_path(disks, reference)) {  // rare paths
         if (closing_kick_first) kick_disks(disks, h, mu_b_g);
         kick_disks(disks, h, mu_b_g);
         std::fill_n(disks.force.begin(), disks.n_mobile, Vec2{});
         std::fill_n(disks.torque.begin(), disks.n_mobile, 0.0);
         return drift_disks(box, disks, dt, reference);
     }
-    const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
     double max_d2 = 0.0;  // an exact max: the same for any thread count
 #pragma omp parallel reduction(max : max_d2) if (disks.size() >= min_disks_for_threads)
-    {
-        std::ptrdiff_t begin = 0, end = n;
-#ifdef GRAINDRAG_OPENMP
-        const auto tid = static_cast<std::ptrdiff_t>(omp_get_thread_num());
-        const auto n_threads = static_cast<std::ptrdiff_t>(omp_get_num_threads());
-        begin = n * tid / n_threads;
-        end = n * (tid + 1) / n_threads;
-#endif
-        const bool friction = mu_b_g != 0.0;
-        std::int64_t max_bits = 0;
-#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)
-        {
-            const auto vector_range =
-                closing_kick_first ? (friction ? kick_drift_avx512<2, true> : kick_drift_avx512<2, false>)
-                                   : (friction ? kick_drift_avx512<1, true> : kick_drift_avx512<1, false>);
-            std::ptrdiff_t done = begin;
-            max_bits = vector_range(begin, end, box, h, mu_b_g, dt, &disks.position.data()->x,
-                                    &disks.velocity.data()->x, disks.angle.data(),
-                                    disks.angular_velocity.data(), disks.image_x.data(),
-                                    &disks.force.data()->x, disks.torque.data(), disks.inv_mass.data(),
-                                    disks.inv_inertia.data(), &reference.data()->x, done);
-            begin = done;  // the scalar loop below takes the remaining < 8 disks
-        }
-#endif
-        const auto range = closing_kick_first ? (friction ? kick_drift_range<2, true> : kick_drift_range<2, false>)
-                                              : (friction ? kick_drift_range<1, true> : kick_drift_range<1, false>);
-        const double tail = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
-                                  disks.velocity.data(), disks.angle.data(),
-                                  disks.angular_velocity.data(), disks.image_x.data(),
-                                  disks.force.data(), disks.torque.data(), disks.inv_mass.data(),
-                                  disks.inv_inertia.data(), reference.data());
-        max_d2 = std::bit_cast<double>(std::max(max_bits, std::bit_cast<std::int64_t>(tail)));
-    }
+    max_d2 = kick_drift_disks_of_thread(box, disks, h, mu_b_g, dt, reference, closing_kick_first);
     return max_d2;
 }
 

@@ -29,6 +29,16 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
                         double dt, const std::vector<Vec2>& reference,
                         bool closing_kick_first = false);
 
+/// The part of kick_drift_disks for the calling thread of a running team (the disks
+/// [n·t/T, n·(t+1)/T) of thread t of T; all of them outside a parallel region): the same
+/// arithmetic, returning that range's max |Δr|². Only where kick_drift_has_team_path holds.
+double kick_drift_disks_of_thread(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
+                                  double dt, const std::vector<Vec2>& reference,
+                                  bool closing_kick_first);
+/// False on the rare paths (external loads, no rebuild reference), which kick_drift_disks
+/// handles with separate passes.
+bool kick_drift_has_team_path(const Disks& disks, const std::vector<Vec2>& reference);
+
 /// Half kick of the intruder with its contact force plus the constant pull (no basal friction).
 void kick_intruder(Intruder& intruder, double h);
 

@@ -2,6 +2,8 @@
 // Time loop of the engine (engine layer).
 #include "graindrag/engine/simulation.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -33,6 +35,10 @@ Simulation::Simulation(const EngineParams& params, State state)
 void Simulation::evaluate_forces(bool mobile_forces_cleared) {
     stats_ = compute_forces(params_, state_.box, state_.disks, state_.intruder, list_, scratch_,
                             mobile_forces_cleared);
+    check_force_stats();
+}
+
+void Simulation::check_force_stats() const {
     if (stats_.inside_intruder >= 0)
         throw SimulationError(fmt::format(
             "step {}: the centre of grain {} is inside the intruder (overlap beyond a radius); "
@@ -59,16 +65,48 @@ void Simulation::run(std::uint64_t n_steps) {
         const bool fused = s > 0;
         if (fused) kick_intruder(state_.intruder, h);  // the closing kick of step s − 1
         kick_intruder(state_.intruder, h);
-        const double max_displacement2 =
-            kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions(), fused);
-        drift_intruder(state_.intruder, dt);
+        drift_intruder(state_.intruder, dt);  // independent of the disks' kick-drift
         state_.step += 1;
         state_.time += dt;
-        if (list_.stale(max_displacement2, d, state_.intruder))
+        if (!kick_drift_has_team_path(d, list_.reference_positions())) {  // rare paths
+            const double max_displacement2 =
+                kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions(), fused);
+            if (list_.stale(max_displacement2, d, state_.intruder))
+                list_.build(state_.box, d, state_.intruder, params_.skin);
+            // kick_drift_disks left the mobile forces at zero. Throws with the state at the
+            // end of this step's force evaluation.
+            evaluate_forces(/*mobile_forces_cleared=*/true);
+            continue;
+        }
+        // One parallel region for the kick-drift and the disk–disk forces (a fork-join costs
+        // ~3 µs on this machine, a barrier ~1.3): every thread kicks and drifts its range
+        // (leaving its forces at zero), the max displacement is combined, and unless the list
+        // went stale (then the rebuild and the force pass follow outside) each thread goes on
+        // to its force blocks. The same arithmetic as kick_drift_disks then compute_forces.
+        prepare_forces(d, list_, scratch_);
+        clear_fixed_forces(d);
+        std::int64_t max_bits = 0;  // max |Δr|² ≥ 0 on its bit pattern: exact, order-free
+        bool stale = false;
+#pragma omp parallel if (d.size() >= min_disks_for_threads)
+        {
+            const double mine = kick_drift_disks_of_thread(state_.box, d, h, mu_b_g, dt,
+                                                           list_.reference_positions(), fused);
+#pragma omp critical(graindrag_max_displacement)
+            max_bits = std::max(max_bits, std::bit_cast<std::int64_t>(mine));
+#pragma omp barrier
+            // Every thread reads the same max and takes the same branch.
+            const bool stale_here = list_.stale(std::bit_cast<double>(max_bits), d, state_.intruder);
+            if (!stale_here) disk_forces_of_team(params_, state_.box, d, list_, scratch_);
+#pragma omp master
+            stale = stale_here;
+        }
+        if (stale) {
             list_.build(state_.box, d, state_.intruder, params_.skin);
-        // kick_drift_disks left the mobile forces at zero. Throws with the state at the end
-        // of this step's force evaluation.
-        evaluate_forces(/*mobile_forces_cleared=*/true);
+            evaluate_forces(/*mobile_forces_cleared=*/true);  // throws as above
+        } else {
+            stats_ = finish_forces(params_, state_.box, d, state_.intruder, list_, scratch_);
+            check_force_stats();
+        }
     }
     if (n_steps > 0) {
         kick_disks(d, h, mu_b_g);

@@ -51,6 +51,8 @@ public:
 
 private:
     void evaluate_forces(bool mobile_forces_cleared = false);
+    /// Throws SimulationError on a centre inside the intruder or a blow-up overlap in stats_.
+    void check_force_stats() const;
     EngineParams params_;
     State state_;
     NeighborList list_;
