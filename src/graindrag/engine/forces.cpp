@@ -504,12 +504,40 @@ void clear_fixed_forces(Disks& disks) {
     std::fill(disks.torque.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile), disks.torque.end(), 0.0);
 }
 
+namespace {
+
+/// The disk–intruder contacts, serially in candidate order: their forces on the candidates go
+/// to the scratch (added to the disks by finish_forces, after the spills), their sum to the
+/// intruder. Reads only what the disk–disk pass does not write, so one thread runs it while
+/// the others are still in their blocks.
+void intruder_contacts(const EngineParams& params, const geometry::Box& box, const Disks& disks,
+                       Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
+    intruder.contact_force = {};
+    intruder.contact_torque = 0.0;
+    intruder.n_contacts = 0;
+    MaxOverlap max_overlap;
+    std::int64_t inside = -1;
+    if (intruder.present) {
+        const std::size_t nc = list.intruder_candidates.size();
+        scratch.intruder_force.resize(nc);
+        scratch.intruder_torque.resize(nc);
+        const geometry::EllipseFrame frame = intruder.pose().frame();
+        for (std::size_t k = 0; k < nc; ++k)
+            intruder_contact(params, box, disks, frame, intruder, list, k, scratch, max_overlap, inside);
+    }
+    scratch.intruder_max_overlap = max_overlap.value;
+    scratch.intruder_max_overlap_disk = max_overlap.index;
+    scratch.inside_intruder = inside;
+}
+
+}  // namespace
+
 void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                         NeighborList& list, ForceScratch& scratch) {
+                         Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
     const std::size_t n_blocks = scratch.blocks.size();
     const bool reduced_mass = params.contact.damping == contact::DampingModel::reduced_mass;
     const auto blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (std::ptrdiff_t b = 0; b < blocks_signed; ++b) {
         const auto bu = static_cast<std::size_t>(b);
         const BlockRange range = block_range(list, disks.n_mobile, n_blocks, bu);
@@ -518,6 +546,10 @@ void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, D
         else
             disk_block<false>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
     }
+    // The first thread done with its blocks takes the intruder; the caller's region ends with
+    // the barrier that finish_forces needs.
+#pragma omp single nowait
+    intruder_contacts(params, box, disks, intruder, list, scratch);
 }
 
 ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
@@ -531,12 +563,12 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
         std::fill(disks.torque.begin(), disks.torque.end(), 0.0);
     }
 #pragma omp parallel if (disks.size() >= min_disks_for_threads)
-    disk_forces_of_team(params, box, disks, list, scratch);
-    return finish_forces(params, box, disks, intruder, list, scratch);
+    disk_forces_of_team(params, box, disks, intruder, list, scratch);
+    return finish_forces(disks, intruder, list, scratch);
 }
 
-ForceStats finish_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                         Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
+ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborList& list,
+                         const ForceScratch& scratch) {
     ForceStats stats;
     MaxOverlap global_max;
     // The spills, in block order. Their targets are scattered over the whole bed and, beyond the
@@ -558,22 +590,14 @@ ForceStats finish_forces(const EngineParams& params, const geometry::Box& box, D
         stats.n_contacts += blk.n_contacts;
     }
 
-    intruder.contact_force = {};
-    intruder.contact_torque = 0.0;
-    intruder.n_contacts = 0;
-    if (intruder.present) {
-        const std::size_t nc = list.intruder_candidates.size();
-        scratch.intruder_force.resize(nc);
-        scratch.intruder_torque.resize(nc);
-        const geometry::EllipseFrame frame = intruder.pose().frame();
-        for (std::size_t k = 0; k < nc; ++k)
-            intruder_contact(params, box, disks, frame, intruder, list, k, scratch, global_max,
-                             stats.inside_intruder);
-        for (std::size_t k = 0; k < nc; ++k) {
+    if (intruder.present) {  // after the spills, in candidate order
+        for (std::size_t k = 0; k < list.intruder_candidates.size(); ++k) {
             disks.force[list.intruder_candidates[k]] += scratch.intruder_force[k];
             disks.torque[list.intruder_candidates[k]] += scratch.intruder_torque[k];
         }
     }
+    global_max.offer(scratch.intruder_max_overlap, scratch.intruder_max_overlap_disk);
+    stats.inside_intruder = scratch.inside_intruder;
     stats.max_overlap = global_max.value;
     stats.max_overlap_disk = global_max.index;
     return stats;

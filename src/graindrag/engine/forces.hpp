@@ -56,6 +56,9 @@ struct ForceScratch {
     std::vector<ForceBlock> blocks;
     std::vector<Vec2> intruder_force;     ///< on candidate disk from the intruder
     std::vector<double> intruder_torque;  ///< on the candidate disk
+    double intruder_max_overlap = 0.0;    ///< largest disk–intruder δ                [d]
+    std::int64_t intruder_max_overlap_disk = -1;
+    std::int64_t inside_intruder = -1;    ///< a disk with its centre inside, or −1
     [[nodiscard]] std::size_t memory_bytes() const;
 };
 
@@ -88,15 +91,16 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
 ///  - the forces of the fixed grains cleared (clear_fixed_forces) and those of the mobile disks
 ///    too (kick_drift_disks leaves them so);
 ///  - disk_forces_of_team, called by every thread of the team (an orphaned `omp for` over the
-///    blocks; outside a parallel region one thread does all blocks);
-///  - finish_forces (serial): the spills, the intruder, the statistics.
+///    blocks, then the disk–intruder contacts on the first thread done; outside a parallel
+///    region one thread does it all); the team must synchronise after it;
+///  - finish_forces (serial): the spills, the intruder's forces on the disks, the statistics.
 /// The result is compute_forces's, bit for bit.
 void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& scratch);
 void clear_fixed_forces(Disks& disks);
 void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                         NeighborList& list, ForceScratch& scratch);
-ForceStats finish_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,
                          Intruder& intruder, NeighborList& list, ForceScratch& scratch);
+ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborList& list,
+                         const ForceScratch& scratch);
 
 /// Elastic energy stored in the contacts: Σ ½ k_n δ² + ½ k_t ξ² over disk–disk and
 /// disk–intruder contacts (for the energy-conservation checks; O(pairs), not in the time loop).

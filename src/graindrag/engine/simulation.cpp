@@ -96,7 +96,7 @@ void Simulation::run(std::uint64_t n_steps) {
 #pragma omp barrier
             // Every thread reads the same max and takes the same branch.
             const bool stale_here = list_.stale(std::bit_cast<double>(max_bits), d, state_.intruder);
-            if (!stale_here) disk_forces_of_team(params_, state_.box, d, list_, scratch_);
+            if (!stale_here) disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
 #pragma omp master
             stale = stale_here;
         }
@@ -104,7 +104,7 @@ void Simulation::run(std::uint64_t n_steps) {
             list_.build(state_.box, d, state_.intruder, params_.skin);
             evaluate_forces(/*mobile_forces_cleared=*/true);  // throws as above
         } else {
-            stats_ = finish_forces(params_, state_.box, d, state_.intruder, list_, scratch_);
+            stats_ = finish_forces(d, state_.intruder, list_, scratch_);
             check_force_stats();
         }
     }
