@@ -321,6 +321,10 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     const double* __restrict torque_i = blk.torque_i.data();
     const double* __restrict torque_j = blk.torque_j.data();
     const double* __restrict overlap = blk.overlap.data();
+    // Spills go to a chunk-sized buffer first: a push_back in the loop is a call, around which
+    // GCC kept every pointer above on the stack and reloaded it per contact.
+    SpilledForce* __restrict spill = blk.chunk_spills.data();
+    std::size_t n_spilled = 0;
     double max_overlap = blk.max_overlap;
     std::int64_t max_overlap_disk = blk.max_overlap_disk;
     for (std::size_t k = 0; k < m; ++k) {
@@ -344,13 +348,14 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 #endif
             torque[j] += torque_j[k];
         } else {  // another block's disk, or a wall grain
-            blk.spilled.push_back({j, -fx[k], -fy[k], torque_j[k]});
+            spill[n_spilled++] = {j, -fx[k], -fy[k], torque_j[k]};
         }
         if (overlap[k] > max_overlap) {  // rows ascend: the first maximum has the least i
             max_overlap = overlap[k];
             max_overlap_disk = i;
         }
     }
+    blk.spilled.insert(blk.spilled.end(), spill, spill + n_spilled);
     blk.max_overlap = max_overlap;
     blk.max_overlap_disk = max_overlap_disk;
 }
@@ -373,6 +378,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
     for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk + law_lanes);
+    blk.chunk_spills.resize(chunk);
     for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
                     &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
         v->resize(chunk + law_lanes);
@@ -477,7 +483,8 @@ std::size_t ForceScratch::memory_bytes() const {
         bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
                  heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
                  heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
-                 heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled);
+                 heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled) +
+                 heap_bytes(b.chunk_spills);
     return bytes;
 }
 

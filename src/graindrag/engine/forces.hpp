@@ -45,6 +45,7 @@ struct alignas(64) ForceBlock {
     std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
     std::vector<double> overlap;                ///<                                     [d]
     std::vector<SpilledForce> spilled;
+    std::vector<SpilledForce> chunk_spills;  ///< the current chunk's, before they join `spilled`
     double max_overlap = 0.0;
     std::int64_t max_overlap_disk = -1;
     std::size_t n_contacts = 0;  ///< touching pairs of the block at the last evaluation
