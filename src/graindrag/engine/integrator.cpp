@@ -185,12 +185,16 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
         const __m512d r_hi = drift(_mm512_loadu_pd(r_at + 8), v_hi, 8);
         _mm512_storeu_pd(r_at, r_lo);
         _mm512_storeu_pd(r_at + 8, r_hi);
-        // image_x += shift of the x lanes (bits 0, 2, 4, ... of the masks).
-        const auto x_bits = [](__mmask16 m) { return static_cast<__mmask8>(_pext_u32(m, 0x5555u)); };
-        __m256i image = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(image_x + i));
-        image = _mm256_mask_add_epi32(image, x_bits(up), image, _mm256_set1_epi32(1));
-        image = _mm256_mask_sub_epi32(image, x_bits(down), image, _mm256_set1_epi32(1));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(image_x + i), image);
+        // image_x += shift of the x lanes (bits 0, 2, 4, ... of the masks). A disk crosses the
+        // seam a few times per 10⁴ disk-steps, so this is a rarely taken branch, not a
+        // read-modify-write of image_x on every iteration.
+        if (((up | down) & 0x5555u) != 0) [[unlikely]] {
+            const auto x_bits = [](__mmask16 m) { return static_cast<__mmask8>(_pext_u32(m, 0x5555u)); };
+            __m256i image = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(image_x + i));
+            image = _mm256_mask_add_epi32(image, x_bits(up), image, _mm256_set1_epi32(1));
+            image = _mm256_mask_sub_epi32(image, x_bits(down), image, _mm256_set1_epi32(1));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(image_x + i), image);
+        }
         // |r − reference|² under the minimum image (Box::minimum_image_wrapped: strict >).
         const auto displacement2 = [&](__m512d r, const double* ref) {
             __m512d d = _mm512_sub_pd(r, _mm512_loadu_pd(ref));

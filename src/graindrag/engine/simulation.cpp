@@ -87,8 +87,7 @@ void Simulation::run(std::uint64_t n_steps) {
         clear_fixed_forces(d);
         std::int64_t max_bits = 0;  // max |Δr|² ≥ 0 on its bit pattern: exact, order-free
         bool stale = false;
-#pragma omp parallel if (d.size() >= min_disks_for_threads)
-        {
+        const auto team_step = [&] {
             const double mine = kick_drift_disks_of_thread(state_.box, d, h, mu_b_g, dt,
                                                            list_.reference_positions(), fused);
 #pragma omp critical(graindrag_max_displacement)
@@ -99,6 +98,12 @@ void Simulation::run(std::uint64_t n_steps) {
             if (!stale_here) disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
 #pragma omp master
             stale = stale_here;
+        };
+        if (d.size() >= min_disks_for_threads) {
+#pragma omp parallel
+            team_step();
+        } else {
+            team_step();  // a small bed: not even a one-thread region (≈1 µs per step)
         }
         if (stale) {
             list_.build(state_.box, d, state_.intruder, params_.skin);
