@@ -12,7 +12,22 @@
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/integrator.hpp"
 
+#ifdef GRAINDRAG_OPENMP
+#include <omp.h>
+#endif
+
 namespace graindrag::engine {
+namespace {
+
+int max_threads() {
+#ifdef GRAINDRAG_OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+}  // namespace
 
 Simulation::Simulation(const EngineParams& params, State state)
     : params_(params), state_(std::move(state)) {
@@ -99,11 +114,11 @@ void Simulation::run(std::uint64_t n_steps) {
 #pragma omp master
             stale = stale_here;
         };
-        if (d.size() >= min_disks_for_threads) {
+        if (d.size() >= min_disks_for_threads && max_threads() > 1) {
 #pragma omp parallel
             team_step();
         } else {
-            team_step();  // a small bed: not even a one-thread region (≈1 µs per step)
+            team_step();  // a small bed or one thread: no region at all (one cost ~3 µs a step)
         }
         if (stale) {
             list_.build(state_.box, d, state_.intruder, params_.skin);
