@@ -5,6 +5,10 @@
 #include <cstddef>
 #include <vector>
 
+#ifdef GRAINDRAG_OPENMP
+#include <omp.h>
+#endif
+
 #include "graindrag/core/vec2.hpp"
 
 namespace graindrag::engine {
@@ -13,6 +17,24 @@ namespace graindrag::engine {
 /// microseconds (far more with more threads than free cores), more than the work of a small
 /// bed. Results are the same either way (every sum has a fixed order).
 inline constexpr std::size_t min_disks_for_threads = 2048;
+
+/// Run `body` on a team of OpenMP threads when `n` reaches min_disks_for_threads and more than
+/// one thread is allowed, else call it directly: even a one-thread region (`if` clause false,
+/// or run.threads = 1) cost microseconds per call, 12% of a step at N = 10⁴. `body` may use
+/// orphaned worksharing (`omp for`, `omp single`, barriers), which a lone caller runs alone.
+template <class Body>
+void run_in_team(std::size_t n, Body&& body) {
+#ifdef GRAINDRAG_OPENMP
+    if (n >= min_disks_for_threads && omp_get_max_threads() > 1) {
+#pragma omp parallel
+        body();
+        return;
+    }
+#else
+    (void)n;
+#endif
+    body();
+}
 
 /// Heap bytes held by a vector (its capacity, not its size).
 template <class T>

@@ -569,8 +569,7 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
         std::fill(disks.force.begin(), disks.force.end(), Vec2{});
         std::fill(disks.torque.begin(), disks.torque.end(), 0.0);
     }
-#pragma omp parallel if (disks.size() >= min_disks_for_threads)
-    disk_forces_of_team(params, box, disks, intruder, list, scratch);
+    run_in_team(disks.size(), [&] { disk_forces_of_team(params, box, disks, intruder, list, scratch); });
     return finish_forces(disks, intruder, list, scratch);
 }
 

@@ -28,8 +28,8 @@ void merge_springs(const std::vector<Key>& old_keys, const std::vector<double>& 
                    const std::vector<Key>& new_keys, std::vector<double>& new_springs, Less less) {
     new_springs.resize(new_keys.size());
     const auto n_new = static_cast<std::int64_t>(new_keys.size());
-#pragma omp parallel if (new_keys.size() >= 4 * min_disks_for_threads)
-    {
+    // Large lists only (4× the disk threshold): a merge is a few ns per key.
+    run_in_team(new_keys.size() / 4, [&] {
         std::int64_t begin = 0, end = n_new;
 #ifdef GRAINDRAG_OPENMP
         const std::int64_t tid = omp_get_thread_num(), n_threads = omp_get_num_threads();
@@ -45,7 +45,7 @@ void merge_springs(const std::vector<Key>& old_keys, const std::vector<double>& 
                 new_springs[b] = a < old_keys.size() && !less(new_keys[b], old_keys[a]) ? old_springs[a] : 0.0;
             }
         }
-    }
+    });
 }
 constexpr auto pair_less = [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); };
 constexpr auto index_less = [](std::uint32_t a, std::uint32_t b) { return a < b; };
@@ -126,11 +126,13 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     merge_springs(old_pairs_, old_springs_, pairs, pair_spring, pair_less);
     pair_contact_distance.resize(pairs.size());
     const auto n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static) if (disks.size() >= min_disks_for_threads)
-    for (std::ptrdiff_t p = 0; p < n_pairs; ++p) {
-        const Pair pr = pairs[static_cast<std::size_t>(p)];
-        pair_contact_distance[static_cast<std::size_t>(p)] = disks.radius[pr.i] + disks.radius[pr.j];
-    }
+    run_in_team(disks.size(), [&] {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t p = 0; p < n_pairs; ++p) {
+            const Pair pr = pairs[static_cast<std::size_t>(p)];
+            pair_contact_distance[static_cast<std::size_t>(p)] = disks.radius[pr.i] + disks.radius[pr.j];
+        }
+    });
 
     std::swap(intruder_candidates, old_candidates_);
     std::swap(intruder_spring, old_springs_);
@@ -215,8 +217,7 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     // ranges are concatenated in order, so the list is canonical for any thread count.
     const auto n_rows = static_cast<std::int64_t>(n);
     const std::uint32_t n_mobile = static_cast<std::uint32_t>(disks.n_mobile);
-#pragma omp parallel if (n >= min_disks_for_threads)
-    {
+    run_in_team(n, [&] {
         int tid = 0, n_threads = 1;
 #ifdef GRAINDRAG_OPENMP
         tid = omp_get_thread_num();
@@ -268,17 +269,19 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
                 for (std::size_t b = a; b > 0 && row[b - 1] > row[b]; --b) std::swap(row[b - 1], row[b]);
             for (std::size_t a = 0; a < m; ++a) local.push_back({i, row[a]});
         }
-    }
+    });
     // Concatenate the threads' rows in thread order, each thread copying its own.
     std::vector<std::size_t> offset(thread_pairs_.size() + 1, 0);
     for (std::size_t t = 0; t < thread_pairs_.size(); ++t) offset[t + 1] = offset[t] + thread_pairs_[t].pairs.size();
     pairs.resize(offset.back());
     const auto n_parts = static_cast<std::ptrdiff_t>(thread_pairs_.size());
-#pragma omp parallel for schedule(static) if (n >= min_disks_for_threads)
-    for (std::ptrdiff_t t = 0; t < n_parts; ++t) {
-        const auto& local = thread_pairs_[static_cast<std::size_t>(t)].pairs;
-        std::copy(local.begin(), local.end(), pairs.begin() + static_cast<std::ptrdiff_t>(offset[static_cast<std::size_t>(t)]));
-    }
+    run_in_team(n, [&] {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t t = 0; t < n_parts; ++t) {
+            const auto& local = thread_pairs_[static_cast<std::size_t>(t)].pairs;
+            std::copy(local.begin(), local.end(), pairs.begin() + static_cast<std::ptrdiff_t>(offset[static_cast<std::size_t>(t)]));
+        }
+    });
 }
 
 void NeighborList::build_pairs_brute_force(const geometry::Box& box, const Disks& disks,

@@ -12,22 +12,7 @@
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/integrator.hpp"
 
-#ifdef GRAINDRAG_OPENMP
-#include <omp.h>
-#endif
-
 namespace graindrag::engine {
-namespace {
-
-int max_threads() {
-#ifdef GRAINDRAG_OPENMP
-    return omp_get_max_threads();
-#else
-    return 1;
-#endif
-}
-
-}  // namespace
 
 Simulation::Simulation(const EngineParams& params, State state)
     : params_(params), state_(std::move(state)) {
@@ -114,12 +99,7 @@ void Simulation::run(std::uint64_t n_steps) {
 #pragma omp master
             stale = stale_here;
         };
-        if (d.size() >= min_disks_for_threads && max_threads() > 1) {
-#pragma omp parallel
-            team_step();
-        } else {
-            team_step();  // a small bed or one thread: no region at all (one cost ~3 µs a step)
-        }
+        run_in_team(d.size(), team_step);
         if (stale) {
             list_.build(state_.box, d, state_.intruder, params_.skin);
             evaluate_forces(/*mobile_forces_cleared=*/true);  // throws as above
