@@ -8,6 +8,8 @@
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>  // the scatter's 128-bit (F_x, F_y) adds
 #endif
 // GCC 12 warns "may be used uninitialized" inside its own AVX-512 headers (the undefined
 // pass-through operand of _mm512_cvtepi64_epi32 and _mm512_srli_epi64): a known false positive.
