@@ -25,6 +25,6 @@ if(GRAINDRAG_ENABLE_MPI)
   target_compile_definitions(graindrag_app PRIVATE GRAINDRAG_MPI=1)
 endif()
 
-add_executable(graindrag main.cpp)
+add_executable(graindrag main.cpp huge_pages.cpp)
 target_link_libraries(graindrag PRIVATE graindrag_app CLI11::CLI11 fmt::fmt)
 set_target_properties(graindrag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
