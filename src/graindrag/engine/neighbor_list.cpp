@@ -229,15 +229,15 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         local.clear();
         std::vector<std::uint32_t> row;
         const std::int64_t begin = n_rows * tid / n_threads, end = n_rows * (tid + 1) / n_threads;
-        for (auto i = static_cast<std::uint32_t>(begin); i < static_cast<std::uint32_t>(end); ++i) {
-            if (i >= n_mobile) break;  // fixed grains come last and pair only with mobile ones (j > i)
-            const int cx = cell_of[i] % ncx, cy = cell_of[i] / ncx;
-            const Vec2 r_i = disks.position[i];
-            const double r_i_radius = disks.radius[i];
-            // The stencil as ranges of the cell-ordered arrays: the three cells of a stencil
-            // row are adjacent there unless the row wraps around the periodic seam.
-            std::uint32_t range_begin[9], range_end[9];
-            std::size_t n_ranges = 0, n_candidates = 0;
+        // The stencil as ranges of the cell-ordered arrays: the three cells of a stencil row are
+        // adjacent there unless the row wraps around the periodic seam. Consecutive disks of the
+        // space-filling numbering often share a cell, and then its stencil.
+        std::uint32_t range_begin[9], range_end[9];
+        std::size_t n_ranges = 0, n_candidates = 0;
+        const auto set_stencil = [&](int cell) {
+            const int cx = cell % ncx, cy = cell / ncx;
+            n_ranges = 0;
+            n_candidates = 0;
             for (int dy = -1; dy <= 1; ++dy) {
                 int ny = cy + dy;
                 if (box.periodic_y) ny += ny < 0 ? ncy : (ny >= ncy ? -ncy : 0);
@@ -257,6 +257,16 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
                     previous = c;
                     n_candidates += cell_start[c + 1] - cell_start[c];
                 }
+            }
+        };
+        int stencil_cell = -1;
+        for (auto i = static_cast<std::uint32_t>(begin); i < static_cast<std::uint32_t>(end); ++i) {
+            if (i >= n_mobile) break;  // fixed grains come last and pair only with mobile ones (j > i)
+            const Vec2 r_i = disks.position[i];
+            const double r_i_radius = disks.radius[i];
+            if (cell_of[i] != stencil_cell) {
+                stencil_cell = cell_of[i];
+                set_stencil(stencil_cell);
             }
             if (row.size() < n_candidates + 8) row.resize(n_candidates + 8);
             std::size_t m = 0;
