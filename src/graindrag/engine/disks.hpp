@@ -36,6 +36,30 @@ void run_in_team(std::size_t n, Body&& body) {
     body();
 }
 
+/// The calling thread's number in its team, the team's size, and the largest team run_in_team
+/// may start (0, 1 and 1 without OpenMP).
+inline int thread_index() {
+#ifdef GRAINDRAG_OPENMP
+    return omp_get_thread_num();
+#else
+    return 0;
+#endif
+}
+inline int team_size() {
+#ifdef GRAINDRAG_OPENMP
+    return omp_get_num_threads();
+#else
+    return 1;
+#endif
+}
+inline int max_team_size() {
+#ifdef GRAINDRAG_OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
 /// Heap bytes held by a vector (its capacity, not its size).
 template <class T>
 std::size_t heap_bytes(const std::vector<T>& v) {

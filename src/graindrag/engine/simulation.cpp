@@ -85,16 +85,22 @@ void Simulation::run(std::uint64_t n_steps) {
         // to its force blocks. The same arithmetic as kick_drift_disks then compute_forces.
         prepare_forces(d, list_, scratch_);
         clear_fixed_forces(d);
-        std::int64_t max_bits = 0;  // max |Δr|² ≥ 0 on its bit pattern: exact, order-free
+        // Each thread's max |Δr|² in a cache line of its own (a shared max under a lock cost a
+        // line transfer more per step); after the barrier every thread takes the max of them
+        // all, the same exact value (a max is order-free), and the same branch.
+        if (thread_max_.size() < static_cast<std::size_t>(max_team_size()))
+            thread_max_.resize(static_cast<std::size_t>(max_team_size()));
+        ThreadMax* thread_max = thread_max_.data();
         bool stale = false;
         const auto team_step = [&] {
-            const double mine = kick_drift_disks_of_thread(state_.box, d, h, mu_b_g, dt,
-                                                           list_.reference_positions(), fused);
-#pragma omp critical(graindrag_max_displacement)
-            max_bits = std::max(max_bits, std::bit_cast<std::int64_t>(mine));
+            const int tid = thread_index();
+            thread_max[tid].value = kick_drift_disks_of_thread(state_.box, d, h, mu_b_g, dt,
+                                                              list_.reference_positions(), fused);
 #pragma omp barrier
-            // Every thread reads the same max and takes the same branch.
-            const bool stale_here = list_.stale(std::bit_cast<double>(max_bits), d, state_.intruder);
+            double max_displacement2 = 0.0;
+            for (int t = 0, n_threads = team_size(); t < n_threads; ++t)
+                max_displacement2 = std::max(max_displacement2, thread_max[t].value);
+            const bool stale_here = list_.stale(max_displacement2, d, state_.intruder);
             if (!stale_here) disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
 #pragma omp master
             stale = stale_here;

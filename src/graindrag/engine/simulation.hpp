@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "graindrag/engine/forces.hpp"
 #include "graindrag/engine/params.hpp"
@@ -58,6 +59,11 @@ private:
     NeighborList list_;
     ForceScratch scratch_;
     ForceStats stats_;
+    /// One thread's max |Δr|² of the step, on a cache line of its own.
+    struct alignas(64) ThreadMax {
+        double value = 0.0;
+    };
+    std::vector<ThreadMax> thread_max_;
 };
 
 }  // namespace graindrag::engine
