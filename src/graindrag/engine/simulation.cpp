@@ -85,9 +85,10 @@ void Simulation::run(std::uint64_t n_steps) {
         // to its force blocks. The same arithmetic as kick_drift_disks then compute_forces.
         prepare_forces(d, list_, scratch_);
         clear_fixed_forces(d);
-        // Each thread's max |Δr|² in a cache line of its own (a shared max under a lock cost a
-        // line transfer more per step); after the barrier every thread takes the max of them
-        // all, the same exact value (a max is order-free), and the same branch.
+        // Each thread's max |Δr|² in a cache line of its own; after the barrier every thread
+        // takes the max of them all, the same exact value (a max is order-free), and the same
+        // branch. The `omp critical` this replaced, entered by both threads at nearly the same
+        // moment, cost several µs per step here (2 threads: 167 → 195 M particle-steps/s).
         if (thread_max_.size() < static_cast<std::size_t>(max_team_size()))
             thread_max_.resize(static_cast<std::size_t>(max_team_size()));
         ThreadMax* thread_max = thread_max_.data();
