@@ -3,7 +3,6 @@
 #include "graindrag/engine/simulation.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <string>
 
