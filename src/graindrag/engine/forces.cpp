@@ -6,6 +6,11 @@
 #include <bit>
 #include <cmath>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+// Screening, contact law and scatter input in AVX-512 kernels (screen_pairs, contact_kernel);
+// the portable build runs the scalar contact law, which the compiler vectorises as it can.
+#define GRAINDRAG_AVX512_CONTACTS 1
+#endif
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #elif defined(__SSE2__)
@@ -76,6 +81,7 @@ constexpr std::size_t law_lanes = 16;
 /// `ReducedMass`: LAMMPS damping η = γ m_eff (contact_params.hpp); otherwise one set of
 /// coefficients for every pair and no division for the reduced mass. A plain function of
 /// restrict pointers without branches: the compiler turns it into one vector loop.
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
 template <bool ReducedMass>
 void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
                  const std::uint32_t* __restrict disk_i, const std::uint32_t* __restrict disk_j,
@@ -112,6 +118,7 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
         overlap_out[k] = overlap;
     }
 }
+#endif
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 /// Eight differences of (x, y) records, xy[a(k)] − xy[b(k)] for k = 0…7, as an x vector and a
@@ -133,28 +140,17 @@ inline void xy_differences8(const double* xy, IndexA a, IndexB b, __m512d& dx, _
 }
 #endif
 
-/// v_i − v_j for the m contacts of a chunk, into contiguous arrays for the contact law. With
-/// AVX-512, eight contacts at a time from 128-bit (vx, vy) loads transposed into x and y
-/// vectors, as in the screening: plain loads, where the law's own loop would gather.
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
+/// v_i − v_j for the m contacts of a chunk, into contiguous arrays for the contact law.
 void relative_velocities(std::size_t m, const std::uint32_t* __restrict disk_i,
                          const std::uint32_t* __restrict disk_j, const Vec2* __restrict velocity,
                          double* __restrict dvx, double* __restrict dvy) {
-    std::size_t k = 0;
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-    const double* v = &velocity[0].x;
-    for (; k + 8 <= m; k += 8) {
-        __m512d x, y;
-        xy_differences8(v, [&](std::size_t q) { return disk_i[k + q]; },
-                        [&](std::size_t q) { return disk_j[k + q]; }, x, y);
-        _mm512_storeu_pd(dvx + k, x);
-        _mm512_storeu_pd(dvy + k, y);
-    }
-#endif
-    for (; k < m; ++k) {
+    for (std::size_t k = 0; k < m; ++k) {
         dvx[k] = velocity[disk_i[k]].x - velocity[disk_j[k]].x;
         dvy[k] = velocity[disk_i[k]].y - velocity[disk_j[k]].y;
     }
 }
+#endif
 
 /// |r_ij|² rounded the same way in the vector and the scalar screening: which pairs each of them
 /// handles depends on where the chunks start, i.e. on the list, and a restart must not see the
@@ -168,17 +164,18 @@ inline double distance2(Vec2 r) {
 #endif
 }
 
-/// Screen the candidate pairs [c0, c1): find the touching ones (branch-free), write the offsets
-/// q = p − c0 of those into `touching`, and forget the springs of the open pairs. Returns the
-/// number of touching pairs. Two ways to hand the contact law its data, the same numbers bit
+/// Screen the candidate pairs [c0, c1): find the touching ones (branch-free) and write the
+/// offsets q = p − c0 of those into `touching`. Returns the number of touching pairs. Two ways to hand the contact law its data, the same numbers bit
 /// for bit, chosen per block by how many of its pairs touched at the last evaluation:
 ///  - `Compact` = true (dense contacts, e.g. the paper's bed at rest, ~45% of pairs): the
 ///    disks, r_ij, |r_ij|² and spring of each touching pair are compress-stored into the
-///    contiguous contact arrays here, eight pairs at a time;
+///    contiguous contact arrays here, eight pairs at a time, and the springs of the open
+///    pairs are cleared (a load and a store per pair, cheaper here than disk_block's list);
 ///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): only q is compress-stored,
 ///    and gather_contacts recomputes r_ij and |r_ij|² and copies the rest for the touching pairs
 ///    alone. Seven compress-stores per eight pairs cost more than that (1.1× the whole step
-///    there), and so did three plain stores per pair of r_ij and |r_ij|² (1.03×).
+///    there), and so did three plain stores per pair of r_ij and |r_ij|² (1.03×). The springs
+///    are left alone: disk_block clears those of the contacts that opened.
 /// With AVX-512: eight pairs per iteration without gathers; the scalar loop remains for the
 /// tail and for other CPUs.
 template <bool Compact>
@@ -220,8 +217,6 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
             const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
             const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(sum_r, sum_r), _CMP_LT_OQ);
             const std::size_t q = p - c0;
-            const __m512d xi = _mm512_loadu_pd(spring_of + p);
-            _mm512_storeu_pd(spring_of + p, _mm512_maskz_mov_pd(touch, xi));
             _mm256_mask_compressstoreu_epi32(
                 touching + m, touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q))));
             if constexpr (Compact) {
@@ -232,6 +227,8 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
                 _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
                 _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
                 _mm512_mask_compressstoreu_pd(dist2_out + m, touch, d2);
+                const __m512d xi = _mm512_loadu_pd(spring_of + p);
+                _mm512_storeu_pd(spring_of + p, _mm512_maskz_mov_pd(touch, xi));
                 _mm512_mask_compressstoreu_pd(spring + m, touch, xi);
             }
             m += static_cast<std::size_t>(__builtin_popcount(touch));
@@ -245,28 +242,30 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const double d2 = distance2(r_ij);
         const bool touch = d2 < sum_r * sum_r;
         const std::size_t q = p - c0;
-        const double xi = spring_of[p];
         if constexpr (Compact) {
             disk_i[m] = pr.i;
             disk_j[m] = pr.j;
             dx_out[m] = r_ij.x;
             dy_out[m] = r_ij.y;
             dist2_out[m] = d2;
+            const double xi = spring_of[p];
             spring[m] = xi;
+            // Keep or clear the spring with a bit mask: GCC compiles `touch ? xi : 0.0` into a
+            // conditional store whose branch mispredicts on every third pair or so.
+            const std::uint64_t keep = std::uint64_t{0} - static_cast<std::uint64_t>(touch);
+            spring_of[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(xi) & keep);
         }
         touching[m] = static_cast<std::uint32_t>(q);
         m += touch ? 1 : 0;
-        // Keep or clear the spring with a bit mask: GCC compiles `touch ? xi : 0.0` into a
-        // conditional store whose branch mispredicts on every third pair or so.
-        const std::uint64_t keep = std::uint64_t{0} - static_cast<std::uint64_t>(touch);
-        spring_of[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(xi) & keep);
     }
     return m;
 }
 
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
 /// Copy what the contact law needs of the m touching pairs of the chunk starting at pair c0
 /// into contiguous arrays: disks, r_ij and |r_ij|² (recomputed with the screening's
-/// arithmetic), spring. One scalar pass over the contacts only; after screen_pairs<false>.
+/// arithmetic), spring. One scalar pass over the contacts only; after screen_pairs<false>
+/// (whose springs disk_block clears where a contact opened).
 void gather_contacts(std::size_t m, std::size_t c0, const geometry::Box box,
                      const Pair* __restrict pairs, const Vec2* __restrict position,
                      const double* __restrict spring_of, ForceBlock& blk) {
@@ -289,7 +288,147 @@ void gather_contacts(std::size_t m, std::size_t c0, const geometry::Box box,
         spring[k] = spring_of[c0 + q];
     }
 }
+#endif
 
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+/// The contact law of paper Eqs. (2)–(3) for the m touching pairs of one chunk, eight at a
+/// time in registers: r_ij, |r_ij|², v_i − v_j, ω, r and 1/m of both disks, the law, and its
+/// results (F on i, the torques, the overlap, the new spring) stored for the scatter. One
+/// kernel instead of a gather pass, a relative-velocity pass and the contact law's loop, which
+/// wrote and re-read seven per-contact arrays and kept its pointers on the stack.
+///  - `Compact` = true: screen_pairs<true> has stored the disks, r_ij, |r_ij|² and spring of
+///    each contact; read them;
+///  - `Compact` = false: only the offsets q; the pairs and springs are gathered, r_ij and
+///    |r_ij|² recomputed with the screening's arithmetic (so both give the same bits), and the
+///    disks stored for the scatter.
+/// The arithmetic is contact_law's, in a fixed order of its own (each rounding written out,
+/// FMAs where marked); the tail runs in the same vector code under a mask, so every contact
+/// rounds the same way wherever it falls in a chunk.
+template <bool ReducedMass, bool Compact>
+void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
+                    const Pair* __restrict pairs, const Disks& d,
+                    const double* __restrict spring_of, const contact::ContactParams& law,
+                    double dt, ForceBlock& blk) {
+    std::uint32_t* __restrict disk_i = blk.disk_i.data();
+    std::uint32_t* __restrict disk_j = blk.disk_j.data();
+    const std::uint32_t* __restrict touching = blk.touching.data();
+    const double* __restrict dx_in = blk.contact_dx.data();
+    const double* __restrict dy_in = blk.contact_dy.data();
+    const double* __restrict dist2_in = blk.contact_dist2.data();
+    double* __restrict spring = blk.spring.data();
+    double* __restrict fx = blk.fx.data();
+    double* __restrict fy = blk.fy.data();
+    double* __restrict torque_i = blk.torque_i.data();
+    double* __restrict torque_j = blk.torque_j.data();
+    double* __restrict overlap_out = blk.overlap.data();
+    const double* xy = &d.position[0].x;
+    const double* v = &d.velocity[0].x;
+    const double* __restrict omega = d.angular_velocity.data();
+    const double* __restrict radius = d.radius.data();
+    const double* __restrict inv_mass = d.inv_mass.data();
+
+    const PairCoefficients same_for_all = contact::pair_coefficients(law, 0.5);
+    const __m512d k_n = _mm512_set1_pd(law.k_n), k_t = _mm512_set1_pd(law.k_t);
+    const __m512d mu = _mm512_set1_pd(law.mu), step = _mm512_set1_pd(dt);
+    const __m512d eta_n_base = _mm512_set1_pd(ReducedMass ? law.eta_n : same_for_all.eta_n);
+    const __m512d eta_t_base = _mm512_set1_pd(ReducedMass ? law.eta_t : same_for_all.eta_t);
+    const __m512d one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0), half = _mm512_set1_pd(0.5);
+    const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
+    const bool slides_back = law.k_t > 0.0;  // else a sliding spring is 0 (contact_force)
+    const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
+    const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
+    const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
+
+    for (std::size_t k = 0; k < m; k += 8) {
+        const __mmask8 live = m - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (m - k)) - 1u);
+        __m256i vi, vj;
+        __m512d dx, dy, d2, old_spring;
+        if constexpr (Compact) {
+            vi = _mm256_maskz_loadu_epi32(live, disk_i + k);
+            vj = _mm256_maskz_loadu_epi32(live, disk_j + k);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // the tail: disk 0
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
+            dx = _mm512_maskz_loadu_pd(live, dx_in + k);
+            dy = _mm512_maskz_loadu_pd(live, dy_in + k);
+            d2 = _mm512_maskz_loadu_pd(live, dist2_in + k);
+            old_spring = _mm512_maskz_loadu_pd(live, spring + k);
+        } else {
+            const __m256i q = _mm256_maskz_loadu_epi32(live, touching + k);
+            const __m512i ij = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), live, q,
+                                                           pairs + c0, 8);
+            vi = _mm512_cvtepi64_epi32(ij);
+            vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
+            old_spring = _mm512_mask_i32gather_pd(zero, live, q, spring_of + c0, 8);
+            // r_ij and |r_ij|² exactly as screen_pairs computed them.
+            xy_differences8(xy, [&](std::size_t s) { return disk_i[k + s]; },
+                            [&](std::size_t s) { return disk_j[k + s]; }, dx, dy);
+            dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
+            dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
+            if (box.periodic_y) {
+                dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ), dy, ly);
+                dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ), dy, ly);
+            }
+            d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
+        }
+        // Lanes past m: a harmless contact (unit distance) so that no lane divides by zero.
+        dx = _mm512_mask_blend_pd(live, one, dx);
+        d2 = _mm512_mask_blend_pd(live, one, d2);
+        __m512d dvx, dvy;
+        xy_differences8(v, [&](std::size_t s) { return disk_i[k + s]; },
+                        [&](std::size_t s) { return disk_j[k + s]; }, dvx, dvy);
+        const __m512d r_i = _mm512_i32gather_pd(vi, radius, 8);
+        const __m512d r_j = _mm512_i32gather_pd(vj, radius, 8);
+        const __m512d omega_i = _mm512_i32gather_pd(vi, omega, 8);
+        const __m512d omega_j = _mm512_i32gather_pd(vj, omega, 8);
+        __m512d eta_n = eta_n_base, eta_t = eta_t_base;
+        if constexpr (ReducedMass) {  // η = η_base m_r/(1/2), m_r = 1/(1/m_i + 1/m_j)
+            const __m512d reduced_mass = _mm512_div_pd(
+                one, _mm512_add_pd(_mm512_i32gather_pd(vi, inv_mass, 8),
+                                   _mm512_i32gather_pd(vj, inv_mass, 8)));
+            const __m512d scale = _mm512_mul_pd(reduced_mass, two);
+            eta_n = _mm512_mul_pd(eta_n_base, scale);
+            eta_t = _mm512_mul_pd(eta_t_base, scale);
+        }
+        // Geometry: n = r_ij/|r_ij| (towards i), t = ẑ × n = (−n_y, n_x), δ = r_i + r_j − |r_ij|,
+        // lever arms to the middle of the overlap a = r − δ/2.
+        const __m512d dist = _mm512_sqrt_pd(d2);
+        const __m512d inv_dist = _mm512_div_pd(one, dist);
+        const __m512d nx = _mm512_mul_pd(dx, inv_dist), ny = _mm512_mul_pd(dy, inv_dist);
+        const __m512d overlap = _mm512_sub_pd(_mm512_add_pd(r_i, r_j), dist);
+        const __m512d a_i = _mm512_fnmadd_pd(half, overlap, r_i);  // r_i − δ/2
+        const __m512d a_j = _mm512_fnmadd_pd(half, overlap, r_j);
+        // Kinematics: v_n = v_ij·n, v_t = v_ij·t − (a_i ω_i + a_j ω_j).
+        const __m512d v_n = _mm512_fmadd_pd(dvx, nx, _mm512_mul_pd(dvy, ny));
+        const __m512d v_t = _mm512_sub_pd(_mm512_fmsub_pd(dvy, nx, _mm512_mul_pd(dvx, ny)),
+                                          _mm512_fmadd_pd(a_i, omega_i, _mm512_mul_pd(a_j, omega_j)));
+        // contact_force: F_n = k_n δ − η_n v_n; ξ' = ξ + v_t dt; trial −k_t ξ' − η_t v_t, capped
+        // at μ max(F_n, 0), the spring then reset to −(F_t + η_t v_t)/k_t.
+        const __m512d normal = _mm512_fmsub_pd(k_n, overlap, _mm512_mul_pd(eta_n, v_n));
+        const __m512d stretched = _mm512_fmadd_pd(v_t, step, old_spring);
+        const __m512d damping_t = _mm512_mul_pd(eta_t, v_t);
+        const __m512d trial = _mm512_xor_pd(_mm512_fmadd_pd(k_t, stretched, damping_t), sign);
+        const __m512d cap = _mm512_mul_pd(mu, _mm512_max_pd(normal, zero));
+        const __mmask8 sliding =
+            _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, trial), cap, _CMP_GT_OQ);
+        const __m512d tangential =
+            _mm512_mask_blend_pd(sliding, trial, _mm512_or_pd(cap, _mm512_and_pd(trial, sign)));
+        const __m512d slid_spring =
+            slides_back ? _mm512_div_pd(_mm512_xor_pd(_mm512_add_pd(tangential, damping_t), sign), k_t)
+                        : zero;
+        _mm512_storeu_pd(spring + k, _mm512_mask_blend_pd(sliding, stretched, slid_spring));
+        // F = F_n n + F_t t on i; τ_i = −a_i F_t, τ_j = −a_j F_t.
+        _mm512_storeu_pd(fx + k, _mm512_fmsub_pd(normal, nx, _mm512_mul_pd(tangential, ny)));
+        _mm512_storeu_pd(fy + k, _mm512_fmadd_pd(normal, ny, _mm512_mul_pd(tangential, nx)));
+        _mm512_storeu_pd(torque_i + k, _mm512_xor_pd(_mm512_mul_pd(a_i, tangential), sign));
+        _mm512_storeu_pd(torque_j + k, _mm512_xor_pd(_mm512_mul_pd(a_j, tangential), sign));
+        _mm512_storeu_pd(overlap_out + k, overlap);
+    }
+}
+#endif
+
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
 /// Fill the contacts [m, m rounded up to law_lanes) with a harmless one (disk 0 against itself
 /// at unit distance, no spring): the contact law computes them with the real ones, and the
 /// scatter, which stops at m, ignores them.
@@ -305,6 +444,7 @@ std::size_t pad_contacts(std::size_t m, ForceBlock& blk) {
     }
     return end;
 }
+#endif
 
 /// Scatter the m contacts of a chunk in contact order (rows ascending): F to disk i, −F to
 /// disk j when j < row_end, else onto the block's spill list; the new springs back into the
@@ -363,12 +503,14 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 }
 
 /// Disk–disk contacts of one block, chunk by chunk: screen the pairs (branch-free compaction
-/// of the touching ones; the springs of open pairs are forgotten), the contact law over the
-/// touching ones (a vector loop), then add F to disk i and −F to disk j, or to the spill list
-/// when j lies beyond the block.
+/// of the touching ones), the contact law over the touching ones (a vector loop), the springs
+/// of the contacts that opened forgotten, then add F to disk i and −F to disk j, or to the
+/// spill list when j lies beyond the block. `find_spring_pairs`: the list was rebuilt or its
+/// springs set since the last evaluation, so the pairs that may hold a spring are found anew.
 template <bool ReducedMass>
 void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
-                Disks& d, NeighborList& list, const BlockRange& range, ForceBlock& blk) {
+                Disks& d, NeighborList& list, const BlockRange& range, bool find_spring_pairs,
+                ForceBlock& blk) {
     constexpr std::size_t chunk = ForceBlock::chunk;
     // Compact in the screening where more than 30% of this block's pairs touched last time
     // (the break-even measured between the two screen_pairs variants). Speed only: both give
@@ -390,6 +532,19 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     const double* radius = d.radius.data();
     Vec2* force = d.force.data();
     double* torque = d.torque.data();
+    // Springs of contacts that opened: the dense screening clears them itself (it reads and
+    // writes every pair's spring); the sparse one leaves them, and the block clears those of
+    // spring_pairs, the last evaluation's contacts, that do not touch now.
+    if (compact) {
+        blk.spring_pairs_valid = false;
+    } else if (find_spring_pairs || !blk.spring_pairs_valid) {
+        blk.spring_pairs.clear();
+        for (std::size_t p = range.pair_begin; p < range.pair_end; ++p)
+            if (spring_of[p] != 0.0) blk.spring_pairs.push_back(static_cast<std::uint32_t>(p));
+        blk.spring_pairs_valid = true;
+    }
+    blk.next_spring_pairs.clear();
+    std::size_t next_to_forget = 0;  // in blk.spring_pairs
 
     // Software prefetch of the disks ahead of the rows in work. The partners j of row i lie up
     // to a strip of the space-filling numbering ahead of i, so they are first touched by a
@@ -421,10 +576,19 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         }
         const double* contact_distance = list.pair_contact_distance.data();
         std::size_t m = 0;
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+        if (compact) {
+            m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
+            contact_kernel<ReducedMass, true>(m, c0, box, pairs, d, spring_of, law, dt, blk);
+        } else {
+            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, nullptr, blk);
+            contact_kernel<ReducedMass, false>(m, c0, box, pairs, d, spring_of, law, dt, blk);
+        }
+#else
         if (compact) {
             m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
         } else {
-            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
+            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, nullptr, blk);
             gather_contacts(m, c0, box, pairs, position, spring_of, blk);
         }
         const std::size_t padded = pad_contacts(m, blk);
@@ -436,9 +600,23 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                                  blk.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
                                  blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
                                  blk.torque_j.data(), blk.overlap.data());
+#endif
+        if (!compact) {
+            // Forget the springs of the last evaluation's contacts in this chunk (the scatter
+            // stores those of the contacts that go on), and note this evaluation's contacts.
+            const std::uint32_t* forget = blk.spring_pairs.data();
+            const std::size_t n_forget = blk.spring_pairs.size();
+            for (; next_to_forget < n_forget && forget[next_to_forget] < c1; ++next_to_forget)
+                spring_of[forget[next_to_forget]] = 0.0;
+            const std::size_t noted = blk.next_spring_pairs.size();
+            blk.next_spring_pairs.resize(noted + m);
+            for (std::size_t k = 0; k < m; ++k)
+                blk.next_spring_pairs[noted + k] = static_cast<std::uint32_t>(c0 + blk.touching[k]);
+        }
         scatter_contacts(m, range.row_end, spring_of + c0, force, torque, blk);
         blk.n_contacts += m;
     }
+    if (!compact) std::swap(blk.spring_pairs, blk.next_spring_pairs);
 }
 
 /// Disk–intruder contact for candidate k (paper App. A; exact closest point, ERRATA). The
@@ -485,7 +663,8 @@ std::size_t ForceScratch::memory_bytes() const {
         bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
                  heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
                  heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
-                 heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spilled) +
+                 heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spring_pairs) +
+                 heap_bytes(b.next_spring_pairs) + heap_bytes(b.spilled) +
                  heap_bytes(b.chunk_spills);
     return bytes;
 }
@@ -505,7 +684,13 @@ void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& 
         throw SimulationError(fmt::format(
             "neighbour list out of step: {} pairs, {} springs, {} contact distances",
             list.pairs.size(), list.pair_spring.size(), list.pair_contact_distance.size()));
-    scratch.blocks.resize(force_block_count(disks.n_mobile));
+    const std::size_t n_blocks = force_block_count(disks.n_mobile);
+    scratch.find_spring_pairs = scratch.springs_list != &list ||
+                                scratch.springs_generation != list.spring_generation ||
+                                scratch.blocks.size() != n_blocks;
+    scratch.springs_list = &list;
+    scratch.springs_generation = list.spring_generation;
+    scratch.blocks.resize(n_blocks);
 }
 
 void clear_fixed_forces(Disks& disks) {
@@ -551,9 +736,11 @@ void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, D
         const auto bu = static_cast<std::size_t>(b);
         const BlockRange range = block_range(list, disks.n_mobile, n_blocks, bu);
         if (reduced_mass)
-            disk_block<true>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
+            disk_block<true>(params.contact, params.dt, box, disks, list, range,
+                             scratch.find_spring_pairs, scratch.blocks[bu]);
         else
-            disk_block<false>(params.contact, params.dt, box, disks, list, range, scratch.blocks[bu]);
+            disk_block<false>(params.contact, params.dt, box, disks, list, range,
+                              scratch.find_spring_pairs, scratch.blocks[bu]);
     }
     // The first thread done with its blocks takes the intruder; the caller's region ends with
     // the barrier that finish_forces needs.

@@ -44,6 +44,11 @@ struct alignas(64) ForceBlock {
     std::vector<double> fx, fy;                 ///< force on i                       [k_n d]
     std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
     std::vector<double> overlap;                ///<                                     [d]
+    /// The list's pairs in this block whose spring may be non-zero (those that touched at the
+    /// last evaluation), ascending: when such a contact opens its spring is cleared from here,
+    /// so that the sparse screening never reads or writes the springs of the other pairs.
+    std::vector<std::uint32_t> spring_pairs, next_spring_pairs;
+    bool spring_pairs_valid = false;  ///< false after a dense screening (which clears itself)
     std::vector<SpilledForce> spilled;
     std::vector<SpilledForce> chunk_spills;  ///< the current chunk's, before they join `spilled`
     double max_overlap = 0.0;
@@ -60,6 +65,11 @@ struct ForceScratch {
     double intruder_max_overlap = 0.0;    ///< largest disk–intruder δ                [d]
     std::int64_t intruder_max_overlap_disk = -1;
     std::int64_t inside_intruder = -1;    ///< a disk with its centre inside, or −1
+    /// The list (and its spring_generation) that the blocks' spring_pairs describe; when the
+    /// list was rebuilt or its springs set, the blocks find their spring_pairs again.
+    const NeighborList* springs_list = nullptr;
+    std::uint64_t springs_generation = 0;
+    bool find_spring_pairs = true;  ///< this evaluation finds them (set by prepare_forces)
     [[nodiscard]] std::size_t memory_bytes() const;
 };
 

@@ -3,6 +3,7 @@
 #include "graindrag/engine/neighbor_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <tuple>
 
@@ -18,6 +19,15 @@
 #endif
 
 namespace graindrag::engine {
+namespace {
+/// Generations are unique in the process, so a force scratch never mistakes one list for
+/// another that happens to live at the same address.
+std::uint64_t next_spring_generation() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
+}  // namespace
+
 namespace {
 
 /// Two-pointer merge of the springs of an old sorted key list into a new sorted key list.
@@ -154,6 +164,7 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     skin_ = skin;
     built_ = true;
     ++rebuild_count;
+    spring_generation = next_spring_generation();
     // The work space of a build (previous lists, per-thread rows, cell arrays) is kept for the
     // next one: fresh memory would be page-faulted in again at every build, which in a virtual
     // machine cost more than the build itself.
@@ -332,6 +343,8 @@ std::vector<SpringRecord> NeighborList::springs() const {
     return out;
 }
 
+void NeighborList::mark_springs_edited() { spring_generation = next_spring_generation(); }
+
 void NeighborList::set_springs(const std::vector<SpringRecord>& unsorted) {
     auto records = unsorted;  // the merge needs key order; intruder records sort last (j = ~0)
     std::sort(records.begin(), records.end(), [](const SpringRecord& a, const SpringRecord& b) {
@@ -352,6 +365,7 @@ void NeighborList::set_springs(const std::vector<SpringRecord>& unsorted) {
     }
     merge_springs(keys, values, pairs, pair_spring, pair_less);
     merge_springs(cand_keys, cand_values, intruder_candidates, intruder_spring, index_less);
+    spring_generation = next_spring_generation();
 }
 
 }  // namespace graindrag::engine

@@ -60,6 +60,11 @@ public:
     /// r_i + r_j per pair, summed as the screening would (radius[i] + radius[j]): read in
     /// sequence, it saves the screening two gathers per pair.                         [d]
     std::vector<double> pair_contact_distance;
+    /// Renewed (to a value unique in the process) by build() and set_springs(): the force pass
+    /// then finds again which pairs hold a spring, for it clears only those when their contact
+    /// opens. Call mark_springs_edited() after editing pair_spring by hand.
+    std::uint64_t spring_generation = 0;
+    void mark_springs_edited();
     std::vector<std::uint32_t> intruder_candidates;  ///< disks near the intruder, sorted
     std::vector<double> intruder_spring;        ///< ξ per candidate                [d]
     std::size_t rebuild_count = 0;

@@ -5,6 +5,7 @@
 #include "../../support/two_body.hpp"
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/forces.hpp"
+#include "graindrag/engine/integrator.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
 #include "graindrag/engine/simulation.hpp"
 #include "graindrag/engine/system_builder.hpp"
@@ -225,4 +226,79 @@ TEST(Forces, BothScreeningPathsGiveTheSameResult) {
         for (std::size_t k = 0; k < springs[0].size(); ++k)
             EXPECT_EQ(springs[0][k].spring, springs[1][k].spring) << k;
     }
+}
+
+// The sparse screening leaves the springs of non-touching pairs alone and clears, from the
+// block's list of last evaluation's contacts, those whose contact opened; the dense one clears
+// them as it screens. Over many steps of a stirred bed (contacts opening and closing, list
+// rebuilds, a block switching between the paths at random), every non-zero spring must belong
+// to a touching pair, and the trajectory and springs must equal, bit for bit, those of a run
+// that screens densely throughout.
+TEST(Forces, SparseScreeningForgetsTheSpringsOfOpenedContacts) {
+    SystemParams sys{.n_grains = 3000};
+    State s = build_packed_state(sys, IntruderParams{.present = false},
+                                 PackingParams{.seed = 4, .velocity_spread = 0.05});
+    for (Vec2& r : s.disks.position) r = 1.004 * r;  // a little room, so contacts open
+    s.box.length_x *= 1.004;
+    s.box.length_y *= 1.004;
+    const auto params = support::paper_params();
+    const double h = 0.5 * params.dt;
+    std::vector<State> end_states;
+    std::vector<std::vector<SpringRecord>> end_springs;
+    for (const bool mixed : {false, true}) {
+        State st = s;
+        NeighborList list;
+        ForceScratch scratch;
+        Rng coin(17);
+        list.build(st.box, st.disks, st.intruder, 0.3);
+        std::size_t opened = 0, sparse_evaluations = 0;
+        std::vector<SpringRecord> before;
+        for (int step = 0; step < 400; ++step) {
+            kick_disks(st.disks, h, 0.0);
+            drift_disks(st.box, st.disks, params.dt);
+            if (list.stale(st.box, st.disks, st.intruder)) list.build(st.box, st.disks, st.intruder, 0.3);
+            // Fake the previous evaluation's contact share: dense (> 30%) or sparse.
+            const bool sparse = mixed && coin.uniform() < 0.7;
+            sparse_evaluations += sparse;
+            scratch.blocks.resize(force_block_count(st.disks.n_mobile));
+            for (ForceBlock& b : scratch.blocks) {
+                b.n_pairs = 10;
+                b.n_contacts = sparse ? 0 : 10;
+            }
+            compute_forces(params, st.box, st.disks, st.intruder, list, scratch);
+            kick_disks(st.disks, h, 0.0);
+            if (!mixed) continue;
+            std::size_t touching_with_spring = 0;
+            for (std::size_t p = 0; p < list.pairs.size(); ++p) {
+                if (list.pair_spring[p] == 0.0) continue;
+                const Pair pr = list.pairs[p];
+                const double dist = norm(st.box.minimum_image(st.disks.position[pr.i], st.disks.position[pr.j]));
+                ASSERT_LT(dist, st.disks.radius[pr.i] + st.disks.radius[pr.j])
+                    << "step " << step << ": pair (" << pr.i << ", " << pr.j << ") keeps a spring";
+                ++touching_with_spring;
+            }
+            const auto now = list.springs();
+            for (const SpringRecord& r : before)  // contacts of the last step gone now
+                opened += std::none_of(now.begin(), now.end(), [&](const SpringRecord& q) {
+                    return q.i == r.i && q.j == r.j;
+                });
+            before = now;
+            ASSERT_GT(touching_with_spring, 100u);
+        }
+        if (mixed) {
+            EXPECT_GT(opened, 200u) << "the test must see contacts open";
+            EXPECT_GT(sparse_evaluations, 200u);
+            EXPECT_GE(list.rebuild_count, 3u) << "and rebuilds";
+        }
+        end_states.push_back(st);
+        end_springs.push_back(list.springs());
+    }
+    for (std::size_t i = 0; i < s.disks.size(); ++i) {
+        ASSERT_EQ(end_states[0].disks.position[i], end_states[1].disks.position[i]) << "disk " << i;
+        ASSERT_EQ(end_states[0].disks.velocity[i], end_states[1].disks.velocity[i]) << "disk " << i;
+        ASSERT_EQ(end_states[0].disks.angular_velocity[i], end_states[1].disks.angular_velocity[i]);
+    }
+    ASSERT_EQ(end_springs[0].size(), end_springs[1].size());
+    for (std::size_t k = 0; k < end_springs[0].size(); ++k)
+        EXPECT_EQ(end_springs[0][k].spring, end_springs[1][k].spring) << k;
 }
