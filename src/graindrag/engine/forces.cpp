@@ -309,6 +309,16 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
                     const Pair* __restrict pairs, const Disks& d,
                     const double* __restrict spring_of, const contact::ContactParams& law,
                     double dt, ForceBlock& blk) {
+    // The last group's lanes past m read disk 0 (Compact) or pair c0: set here, long before
+    // they are read, since a load right after a store to the same place waits for it.
+    for (std::size_t l = m; l < m + 8; ++l) {
+        if constexpr (Compact) {
+            blk.disk_i[l] = 0;
+            blk.disk_j[l] = 0;
+        } else {
+            blk.touching[l] = 0;
+        }
+    }
     std::uint32_t* __restrict disk_i = blk.disk_i.data();
     std::uint32_t* __restrict disk_j = blk.disk_j.data();
     const std::uint32_t* __restrict touching = blk.touching.data();
@@ -344,26 +354,23 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
         __m256i vi, vj;
         __m512d dx, dy, d2, old_spring;
         if constexpr (Compact) {
-            vi = _mm256_maskz_loadu_epi32(live, disk_i + k);
-            vj = _mm256_maskz_loadu_epi32(live, disk_j + k);
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // the tail: disk 0
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
+            vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_i + k));
+            vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_j + k));
             dx = _mm512_maskz_loadu_pd(live, dx_in + k);
             dy = _mm512_maskz_loadu_pd(live, dy_in + k);
             d2 = _mm512_maskz_loadu_pd(live, dist2_in + k);
             old_spring = _mm512_maskz_loadu_pd(live, spring + k);
         } else {
-            const __m256i q = _mm256_maskz_loadu_epi32(live, touching + k);
-            const __m512i ij = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), live, q,
-                                                           pairs + c0, 8);
+            const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
+            const __m512i ij = _mm512_i32gather_epi64(q, pairs + c0, 8);
             vi = _mm512_cvtepi64_epi32(ij);
             vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // for the scatter
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
             old_spring = _mm512_mask_i32gather_pd(zero, live, q, spring_of + c0, 8);
             // r_ij and |r_ij|² exactly as screen_pairs computed them.
-            xy_differences8(xy, [&](std::size_t s) { return disk_i[k + s]; },
-                            [&](std::size_t s) { return disk_j[k + s]; }, dx, dy);
+            xy_differences8(xy, [&](std::size_t s) { return pairs[c0 + touching[k + s]].i; },
+                            [&](std::size_t s) { return pairs[c0 + touching[k + s]].j; }, dx, dy);
             dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
             dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
             if (box.periodic_y) {
@@ -376,8 +383,12 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
         dx = _mm512_mask_blend_pd(live, one, dx);
         d2 = _mm512_mask_blend_pd(live, one, d2);
         __m512d dvx, dvy;
-        xy_differences8(v, [&](std::size_t s) { return disk_i[k + s]; },
-                        [&](std::size_t s) { return disk_j[k + s]; }, dvx, dvy);
+        if constexpr (Compact)
+            xy_differences8(v, [&](std::size_t s) { return disk_i[k + s]; },
+                            [&](std::size_t s) { return disk_j[k + s]; }, dvx, dvy);
+        else
+            xy_differences8(v, [&](std::size_t s) { return pairs[c0 + touching[k + s]].i; },
+                            [&](std::size_t s) { return pairs[c0 + touching[k + s]].j; }, dvx, dvy);
         const __m512d r_i = _mm512_i32gather_pd(vi, radius, 8);
         const __m512d r_j = _mm512_i32gather_pd(vj, radius, 8);
         const __m512d omega_i = _mm512_i32gather_pd(vi, omega, 8);
