@@ -535,8 +535,11 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk + law_lanes);
     blk.chunk_spills.resize(chunk);
     for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
-                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap, &blk.dvx, &blk.dvy})
+                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap})
         v->resize(chunk + law_lanes);
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
+    for (auto* v : {&blk.dvx, &blk.dvy}) v->resize(chunk + law_lanes);  // contact_kernel needs none
+#endif
     const Pair* pairs = list.pairs.data();
     double* spring_of = list.pair_spring.data();
     const Vec2* position = d.position.data();

@@ -40,7 +40,7 @@ struct alignas(64) ForceBlock {
     std::vector<std::uint32_t> disk_i, disk_j;  ///< its disks
     std::vector<double> contact_dx, contact_dy, contact_dist2;  ///< r_ij, |r_ij|²     [d]
     std::vector<double> spring;                 ///< ξ before, then after this step      [d]
-    std::vector<double> dvx, dvy;               ///< v_i − v_j                           [d/τ]
+    std::vector<double> dvx, dvy;               ///< v_i − v_j (portable build only)     [d/τ]
     std::vector<double> fx, fy;                 ///< force on i                       [k_n d]
     std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
     std::vector<double> overlap;                ///<                                     [d]
