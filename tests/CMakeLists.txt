@@ -36,6 +36,7 @@ if(GRAINDRAG_ENABLE_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(graindrag_e2e_tests PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 target_link_libraries(graindrag_e2e_tests PRIVATE GTest::gtest_main)
+target_compile_features(graindrag_e2e_tests PRIVATE cxx_std_20)  # clang 14 defaults to C++14
 add_dependencies(graindrag_e2e_tests graindrag)
 gtest_discover_tests(graindrag_e2e_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
 

@@ -17,7 +17,7 @@
 #include <emmintrin.h>  // the scatter's 128-bit (F_x, F_y) adds
 #endif
 // GCC 12 warns "may be used uninitialized" inside its own AVX-512 headers (the undefined
-// pass-through operand of _mm512_cvtepi64_epi32 and _mm512_srli_epi64): a known false positive.
+// pass-through operands of some intrinsics): a known false positive.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
@@ -220,10 +220,14 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
             _mm256_mask_compressstoreu_epi32(
                 touching + m, touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q))));
             if constexpr (Compact) {
+                // The eight i's to the low half, the eight j's to the high half, by one permute.
+                // (Truncating the 64-bit pairs with _mm512_cvtepi64_epi32 was miscompiled by
+                // clang 14 here: it stored the j's of other lanes.)
                 const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
-                _mm256_mask_compressstoreu_epi32(disk_i + m, touch, _mm512_cvtepi64_epi32(ij));
-                _mm256_mask_compressstoreu_epi32(disk_j + m, touch,
-                                                 _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32)));
+                const __m512i i_then_j = _mm512_permutexvar_epi32(
+                    _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15), ij);
+                _mm256_mask_compressstoreu_epi32(disk_i + m, touch, _mm512_castsi512_si256(i_then_j));
+                _mm256_mask_compressstoreu_epi32(disk_j + m, touch, _mm512_extracti64x4_epi64(i_then_j, 1));
                 _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
                 _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
                 _mm512_mask_compressstoreu_pd(dist2_out + m, touch, d2);
@@ -363,8 +367,10 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
         } else {
             const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
             const __m512i ij = _mm512_i32gather_epi64(q, pairs + c0, 8);
-            vi = _mm512_cvtepi64_epi32(ij);
-            vj = _mm512_cvtepi64_epi32(_mm512_srli_epi64(ij, 32));
+            const __m512i i_then_j = _mm512_permutexvar_epi32(
+                _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15), ij);
+            vi = _mm512_castsi512_si256(i_then_j);  // as in screen_pairs (clang 14)
+            vj = _mm512_extracti64x4_epi64(i_then_j, 1);
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // for the scatter
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
             old_spring = _mm512_mask_i32gather_pd(zero, live, q, spring_of + c0, 8);
