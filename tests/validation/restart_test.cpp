@@ -116,6 +116,32 @@ TEST(Determinism, ForceBlocksAndSpillsAreThreadCountIndependent) {
     expect_identical(ends[0], ends[1]);
     expect_identical(ends[0], ends[2]);
 }
+
+// The same in a sparse, stirred bed, where the blocks take the sparse screening (fewer than 30%
+// of the pairs touch) and clear the springs of their opened contacts from their own lists.
+TEST(Determinism, SparseScreeningIsThreadCountIndependent) {
+    SystemParams sys{.n_grains = 8400};
+    State start = build_packed_state(sys, IntruderParams{.present = false},
+                                     PackingParams{.seed = 6, .velocity_spread = 0.01});
+    for (Vec2& r : start.disks.position) r = 1.02 * r;  // room: most pairs do not touch
+    start.box.length_x *= 1.02;
+    start.box.length_y *= 1.02;
+    const int saved = omp_get_max_threads();
+    std::vector<State> ends;
+    for (int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        Simulation sim(model(), start);
+        sim.run(300);
+        ASSERT_LT(10 * sim.last_force_stats().n_contacts, 3 * sim.neighbor_list().pairs.size())
+            << "the bed must be sparse enough for the sparse screening";
+        ASSERT_GT(sim.last_force_stats().n_contacts, 500u);
+        ASSERT_GT(sim.neighbor_list().rebuild_count, 1u);
+        ends.push_back(sim.state());
+    }
+    omp_set_num_threads(saved);
+    expect_identical(ends[0], ends[1]);
+    expect_identical(ends[0], ends[2]);
+}
 #endif
 
 TEST(ForceBlocks, CountIsAPowerOfTwoWithAtLeast2048RowsEach) {
