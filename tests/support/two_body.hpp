@@ -16,6 +16,14 @@ inline engine::State empty_state(double size = 200.0) {
     return s;
 }
 
+/// The bed spread out about the box centre by `factor` (> 1: room between the grains, so that
+/// fewer pairs touch and contacts open), box included.
+inline void dilate(engine::State& s, double factor) {
+    for (Vec2& r : s.disks.position) r = factor * r;
+    s.box.length_x *= factor;
+    s.box.length_y *= factor;
+}
+
 /// Paper contact law with small–small restitution e_n (η_n from the ERRATA closed form).
 inline engine::EngineParams paper_params(double e_n = 0.9, double mu = 0.2) {
     engine::EngineParams p;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #ifdef GRAINDRAG_OPENMP
 #include <omp.h>
@@ -96,23 +97,34 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalTrajectories) {
     expect_identical(one.state(), two.state());
 }
 
-// The force pass cuts the rows into blocks fixed by N alone; contacts across blocks and with
-// the wall grains go through spill lists. With 4 blocks on 1, 2 and 3 threads (3 splits the
-// blocks unevenly) the trajectories must still agree bit for bit.
-TEST(Determinism, ForceBlocksAndSpillsAreThreadCountIndependent) {
-    SystemParams sys{.n_grains = 8400};
-    IntruderParams in{.angle = 0.3, .drag_force = 0.2};
-    const State start = build_packed_state(sys, in, PackingParams{.seed = 4, .velocity_spread = 0.01});
-    ASSERT_EQ(force_block_count(start.disks.n_mobile), 4u);
+namespace {
+/// The run of `steps` steps from `start` on 1, 2 and 3 threads (3 splits 4 blocks unevenly),
+/// each checked by `check` at its end; the thread count restored afterwards.
+std::vector<State> run_on_1_2_3_threads(const State& start, std::uint64_t steps,
+                                        const std::function<void(const Simulation&)>& check) {
     const int saved = omp_get_max_threads();
     std::vector<State> ends;
     for (int threads : {1, 2, 3}) {
         omp_set_num_threads(threads);
         Simulation sim(model(), start);
-        sim.run(300);
+        sim.run(steps);
+        check(sim);
         ends.push_back(sim.state());
     }
     omp_set_num_threads(saved);
+    return ends;
+}
+}  // namespace
+
+// The force pass cuts the rows into blocks fixed by N alone; contacts across blocks and with
+// the wall grains go through spill lists. With 4 blocks on 1, 2 and 3 threads the trajectories
+// must still agree bit for bit.
+TEST(Determinism, ForceBlocksAndSpillsAreThreadCountIndependent) {
+    SystemParams sys{.n_grains = 8400};
+    IntruderParams in{.angle = 0.3, .drag_force = 0.2};
+    const State start = build_packed_state(sys, in, PackingParams{.seed = 4, .velocity_spread = 0.01});
+    ASSERT_EQ(force_block_count(start.disks.n_mobile), 4u);
+    const auto ends = run_on_1_2_3_threads(start, 300, [](const Simulation&) {});
     expect_identical(ends[0], ends[1]);
     expect_identical(ends[0], ends[2]);
 }
@@ -123,22 +135,13 @@ TEST(Determinism, SparseScreeningIsThreadCountIndependent) {
     SystemParams sys{.n_grains = 8400};
     State start = build_packed_state(sys, IntruderParams{.present = false},
                                      PackingParams{.seed = 6, .velocity_spread = 0.01});
-    for (Vec2& r : start.disks.position) r = 1.02 * r;  // room: most pairs do not touch
-    start.box.length_x *= 1.02;
-    start.box.length_y *= 1.02;
-    const int saved = omp_get_max_threads();
-    std::vector<State> ends;
-    for (int threads : {1, 2, 3}) {
-        omp_set_num_threads(threads);
-        Simulation sim(model(), start);
-        sim.run(300);
-        ASSERT_LT(10 * sim.last_force_stats().n_contacts, 3 * sim.neighbor_list().pairs.size())
+    support::dilate(start, 1.02);  // room: most pairs do not touch
+    const auto ends = run_on_1_2_3_threads(start, 300, [](const Simulation& sim) {
+        EXPECT_LT(10 * sim.last_force_stats().n_contacts, 3 * sim.neighbor_list().pairs.size())
             << "the bed must be sparse enough for the sparse screening";
-        ASSERT_GT(sim.last_force_stats().n_contacts, 500u);
-        ASSERT_GT(sim.neighbor_list().rebuild_count, 1u);
-        ends.push_back(sim.state());
-    }
-    omp_set_num_threads(saved);
+        EXPECT_GT(sim.last_force_stats().n_contacts, 500u);
+        EXPECT_GT(sim.neighbor_list().rebuild_count, 1u);
+    });
     expect_identical(ends[0], ends[1]);
     expect_identical(ends[0], ends[2]);
 }

@@ -188,10 +188,7 @@ TEST(Forces, BothScreeningPathsGiveTheSameResult) {
         SystemParams sys{.n_grains = 3000};
         State s = build_packed_state(sys, IntruderParams{.present = false},
                                      PackingParams{.seed = 9, .velocity_spread = 0.02});
-        // A sparser bed: the same grains, moved apart.
-        for (Vec2& r : s.disks.position) r = dilation * r;
-        s.box.length_x *= dilation;
-        s.box.length_y *= dilation;
+        support::dilate(s, dilation);  // a sparser bed: the same grains, moved apart
         auto params = support::paper_params();
         Simulation warm(params, s);
         warm.run(30);
@@ -238,9 +235,7 @@ TEST(Forces, SparseScreeningForgetsTheSpringsOfOpenedContacts) {
     SystemParams sys{.n_grains = 3000};
     State s = build_packed_state(sys, IntruderParams{.present = false},
                                  PackingParams{.seed = 4, .velocity_spread = 0.05});
-    for (Vec2& r : s.disks.position) r = 1.004 * r;  // a little room, so contacts open
-    s.box.length_x *= 1.004;
-    s.box.length_y *= 1.004;
+    support::dilate(s, 1.004);  // a little room, so contacts open
     const auto params = support::paper_params();
     const double h = 0.5 * params.dt;
     std::vector<State> end_states;
