@@ -138,6 +138,44 @@ inline void xy_differences8(const double* xy, IndexA a, IndexB b, __m512d& dx, _
     dx = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), hi);
     dy = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), hi);
 }
+
+/// r_ij = r_i − r_j for eight pairs (xy_differences8), to the minimum image by masked adds,
+/// and |r_ij|² = fma(x, x, y²): the arithmetic of the scalar screening, bit for bit, shared by
+/// the screening and the contact kernel so that both find the same numbers.
+class Separation8 {
+public:
+    explicit Separation8(const geometry::Box& box)
+        : lx_(_mm512_set1_pd(box.length_x)), ly_(_mm512_set1_pd(box.length_y)),
+          hx_(_mm512_set1_pd(0.5 * box.length_x)), hy_(_mm512_set1_pd(0.5 * box.length_y)),
+          mhx_(_mm512_set1_pd(-0.5 * box.length_x)), mhy_(_mm512_set1_pd(-0.5 * box.length_y)),
+          periodic_y_(box.periodic_y) {}
+    template <class IndexI, class IndexJ>
+    void operator()(const double* xy, IndexI i, IndexJ j, __m512d& dx, __m512d& dy,
+                    __m512d& d2) const {
+        xy_differences8(xy, i, j, dx, dy);
+        dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx_, _CMP_GT_OQ), dx, lx_);
+        dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx_, _CMP_LT_OQ), dx, lx_);
+        if (periodic_y_) {
+            dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy_, _CMP_GT_OQ), dy, ly_);
+            dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy_, _CMP_LT_OQ), dy, ly_);
+        }
+        d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
+    }
+
+private:
+    __m512d lx_, ly_, hx_, hy_, mhx_, mhy_;
+    bool periodic_y_;
+};
+
+/// Eight (i, j) pairs split into a vector of the i's and one of the j's by one permute.
+/// (Truncating the 64-bit pairs with _mm512_cvtepi64_epi32 instead was miscompiled by clang 14
+/// in the screening: it stored the j's of other lanes.)
+inline void split_pairs8(__m512i ij, __m256i& i, __m256i& j) {
+    const __m512i i_then_j = _mm512_permutexvar_epi32(
+        _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15), ij);
+    i = _mm512_castsi512_si256(i_then_j);
+    j = _mm512_extracti64x4_epi64(i_then_j, 1);
+}
 #endif
 
 #if !defined(GRAINDRAG_AVX512_CONTACTS)
@@ -199,35 +237,22 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         // offsets; bit for bit the arithmetic of the scalar loop.
         static_assert(sizeof(Pair) == 8 && sizeof(Vec2) == 16);
         const double* xy = &position[0].x;
-        const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
-        const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
-        const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
+        const Separation8 separation(box);
         const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
         for (; p + 8 <= c1; p += 8) {
-            __m512d dx, dy;
-            xy_differences8(xy, [&](std::size_t k) { return pairs[p + k].i; },
-                            [&](std::size_t k) { return pairs[p + k].j; }, dx, dy);
-            dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
-            dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
-            if (box.periodic_y) {
-                dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ), dy, ly);
-                dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ), dy, ly);
-            }
+            __m512d dx, dy, d2;
+            separation(xy, [&](std::size_t k) { return pairs[p + k].i; },
+                       [&](std::size_t k) { return pairs[p + k].j; }, dx, dy, d2);
             const __m512d sum_r = _mm512_loadu_pd(contact_distance + p);
-            const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
             const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(sum_r, sum_r), _CMP_LT_OQ);
             const std::size_t q = p - c0;
             _mm256_mask_compressstoreu_epi32(
                 touching + m, touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q))));
             if constexpr (Compact) {
-                // The eight i's to the low half, the eight j's to the high half, by one permute.
-                // (Truncating the 64-bit pairs with _mm512_cvtepi64_epi32 was miscompiled by
-                // clang 14 here: it stored the j's of other lanes.)
-                const __m512i ij = _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p));
-                const __m512i i_then_j = _mm512_permutexvar_epi32(
-                    _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15), ij);
-                _mm256_mask_compressstoreu_epi32(disk_i + m, touch, _mm512_castsi512_si256(i_then_j));
-                _mm256_mask_compressstoreu_epi32(disk_j + m, touch, _mm512_extracti64x4_epi64(i_then_j, 1));
+                __m256i i8, j8;
+                split_pairs8(_mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p)), i8, j8);
+                _mm256_mask_compressstoreu_epi32(disk_i + m, touch, i8);
+                _mm256_mask_compressstoreu_epi32(disk_j + m, touch, j8);
                 _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
                 _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
                 _mm512_mask_compressstoreu_pd(dist2_out + m, touch, d2);
@@ -349,9 +374,7 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const __m512d one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0), half = _mm512_set1_pd(0.5);
     const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
     const bool slides_back = law.k_t > 0.0;  // else a sliding spring is 0 (contact_force)
-    const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
-    const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
-    const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
+    const Separation8 separation(box);
 
     for (std::size_t k = 0; k < m; k += 8) {
         const __mmask8 live = m - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (m - k)) - 1u);
@@ -366,24 +389,13 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
             old_spring = _mm512_maskz_loadu_pd(live, spring + k);
         } else {
             const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
-            const __m512i ij = _mm512_i32gather_epi64(q, pairs + c0, 8);
-            const __m512i i_then_j = _mm512_permutexvar_epi32(
-                _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15), ij);
-            vi = _mm512_castsi512_si256(i_then_j);  // as in screen_pairs (clang 14)
-            vj = _mm512_extracti64x4_epi64(i_then_j, 1);
+            split_pairs8(_mm512_i32gather_epi64(q, pairs + c0, 8), vi, vj);
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // for the scatter
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
             old_spring = _mm512_mask_i32gather_pd(zero, live, q, spring_of + c0, 8);
             // r_ij and |r_ij|² exactly as screen_pairs computed them.
-            xy_differences8(xy, [&](std::size_t s) { return pairs[c0 + touching[k + s]].i; },
-                            [&](std::size_t s) { return pairs[c0 + touching[k + s]].j; }, dx, dy);
-            dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
-            dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
-            if (box.periodic_y) {
-                dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ), dy, ly);
-                dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ), dy, ly);
-            }
-            d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
+            separation(xy, [&](std::size_t s) { return pairs[c0 + touching[k + s]].i; },
+                       [&](std::size_t s) { return pairs[c0 + touching[k + s]].j; }, dx, dy, d2);
         }
         // Lanes past m: a harmless contact (unit distance) so that no lane divides by zero.
         dx = _mm512_mask_blend_pd(live, one, dx);
