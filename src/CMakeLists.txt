@@ -22,6 +22,7 @@ add_library(graindrag_engine STATIC
   graindrag/engine/integrator.cpp
   graindrag/engine/packing.cpp
   graindrag/engine/system_builder.cpp
+  graindrag/engine/team_balance.cpp
   graindrag/engine/simulation.cpp)
 add_library(graindrag::engine ALIAS graindrag_engine)
 # The kicks must round the same in kick_disks and in the fused kick-drift (Simulation::run(n) ==

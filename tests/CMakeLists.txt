@@ -10,6 +10,7 @@ add_executable(graindrag_unit_tests
   unit/engine/neighbor_list_test.cpp
   unit/engine/forces_test.cpp
   unit/engine/integrator_test.cpp
+  unit/engine/team_balance_test.cpp
   unit/io/lammps_data_test.cpp
   unit/io/csv_state_test.cpp
   unit/io/snapshot_writer_test.cpp

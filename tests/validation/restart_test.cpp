@@ -10,6 +10,7 @@
 #endif
 
 #include "../support/two_body.hpp"
+#include "graindrag/core/error.hpp"
 #include "graindrag/engine/forces.hpp"
 #include "graindrag/engine/system_builder.hpp"
 #include "graindrag/io/checkpoint.hpp"
@@ -127,6 +128,29 @@ TEST(Determinism, ForceBlocksAndSpillsAreThreadCountIndependent) {
     const auto ends = run_on_1_2_3_threads(start, 300, [](const Simulation&) {});
     expect_identical(ends[0], ends[1]);
     expect_identical(ends[0], ends[2]);
+}
+
+// Which thread runs which blocks (TeamBalance moves the split towards the faster core) must not
+// matter either: 2 threads with the most lopsided splits give the 1-thread trajectory.
+TEST(Determinism, TeamSplitOfTheForceBlocksDoesNotChangeTheResult) {
+    SystemParams sys{.n_grains = 8400};
+    IntruderParams in{.angle = 0.3, .drag_force = 0.2};
+    const State start = build_packed_state(sys, in, PackingParams{.seed = 4, .velocity_spread = 0.01});
+    ASSERT_EQ(force_block_count(start.disks.n_mobile), 4u);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    Simulation one(model(), start);
+    one.run(200);
+    omp_set_num_threads(2);
+    for (const std::vector<std::size_t>& split : {std::vector<std::size_t>{0, 1, 4}, {0, 3, 4}}) {
+        Simulation two(model(), start);
+        two.pin_team_split(split);
+        two.run(200);
+        expect_identical(one.state(), two.state());
+    }
+    Simulation bad(model(), start);
+    EXPECT_THROW(bad.pin_team_split({0, 1, 3}), graindrag::ConfigError);
+    omp_set_num_threads(saved);
 }
 
 // The same in a sparse, stirred bed, where the blocks take the sparse screening (fewer than 30%

@@ -36,6 +36,17 @@ void run_in_team(std::size_t n, Body&& body) {
     body();
 }
 
+/// The team size run_in_team(n, ...) starts (1 where it calls the body directly).
+inline std::size_t team_size_for(std::size_t n) {
+#ifdef GRAINDRAG_OPENMP
+    if (n >= min_disks_for_threads && omp_get_max_threads() > 1)
+        return static_cast<std::size_t>(omp_get_max_threads());
+#else
+    (void)n;
+#endif
+    return 1;
+}
+
 /// The calling thread's number in its team, the team's size, and the largest team run_in_team
 /// may start (0, 1 and 1 without OpenMP).
 inline int thread_index() {

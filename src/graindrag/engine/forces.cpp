@@ -26,6 +26,7 @@
 
 #include "graindrag/contact/contact_force.hpp"
 #include "graindrag/core/error.hpp"
+#include "graindrag/engine/team_balance.hpp"
 #include "graindrag/geometry/disk_ellipse_contact.hpp"
 
 namespace graindrag::engine {
@@ -46,17 +47,11 @@ struct MaxOverlap {
     }
 };
 
-/// The rows [row_begin, row_end) of one block and their pairs [pair_begin, pair_end).
-struct BlockRange {
-    std::uint32_t row_begin = 0, row_end = 0;
-    std::size_t pair_begin = 0, pair_end = 0;
-};
-
 BlockRange block_range(const NeighborList& list, std::size_t n_mobile, std::size_t n_blocks,
                        std::size_t b) {
     BlockRange r;
-    r.row_begin = static_cast<std::uint32_t>(n_mobile * b / n_blocks);
-    r.row_end = static_cast<std::uint32_t>(n_mobile * (b + 1) / n_blocks);
+    r.row_begin = force_block_first_row(n_mobile, n_blocks, b);
+    r.row_end = force_block_first_row(n_mobile, n_blocks, b + 1);
     const auto first_row = [&](std::uint32_t row) {
         return static_cast<std::size_t>(
             std::partition_point(list.pairs.begin(), list.pairs.end(),
@@ -220,7 +215,7 @@ template <bool Compact>
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
                          const double* __restrict contact_distance, double* __restrict spring_of,
-                         ForceBlock& out) {
+                         ContactChunk& out) {
     std::uint32_t* __restrict touching = out.touching.data();
     std::uint32_t* __restrict disk_i = out.disk_i.data();
     std::uint32_t* __restrict disk_j = out.disk_j.data();
@@ -297,14 +292,14 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
 /// (whose springs disk_block clears where a contact opened).
 void gather_contacts(std::size_t m, std::size_t c0, const geometry::Box box,
                      const Pair* __restrict pairs, const Vec2* __restrict position,
-                     const double* __restrict spring_of, ForceBlock& blk) {
-    const std::uint32_t* __restrict touching = blk.touching.data();
-    std::uint32_t* __restrict disk_i = blk.disk_i.data();
-    std::uint32_t* __restrict disk_j = blk.disk_j.data();
-    double* __restrict dx = blk.contact_dx.data();
-    double* __restrict dy = blk.contact_dy.data();
-    double* __restrict dist2 = blk.contact_dist2.data();
-    double* __restrict spring = blk.spring.data();
+                     const double* __restrict spring_of, ContactChunk& work) {
+    const std::uint32_t* __restrict touching = work.touching.data();
+    std::uint32_t* __restrict disk_i = work.disk_i.data();
+    std::uint32_t* __restrict disk_j = work.disk_j.data();
+    double* __restrict dx = work.contact_dx.data();
+    double* __restrict dy = work.contact_dy.data();
+    double* __restrict dist2 = work.contact_dist2.data();
+    double* __restrict spring = work.spring.data();
     for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t q = touching[k];
         const Pair pr = pairs[c0 + q];
@@ -337,29 +332,29 @@ template <bool ReducedMass, bool Compact>
 void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
                     const Pair* __restrict pairs, const Disks& d,
                     const double* __restrict spring_of, const contact::ContactParams& law,
-                    double dt, ForceBlock& blk) {
+                    double dt, ContactChunk& work) {
     // The last group's lanes past m read disk 0 (Compact) or pair c0: set here, long before
     // they are read, since a load right after a store to the same place waits for it.
     for (std::size_t l = m; l < m + 8; ++l) {
         if constexpr (Compact) {
-            blk.disk_i[l] = 0;
-            blk.disk_j[l] = 0;
+            work.disk_i[l] = 0;
+            work.disk_j[l] = 0;
         } else {
-            blk.touching[l] = 0;
+            work.touching[l] = 0;
         }
     }
-    std::uint32_t* __restrict disk_i = blk.disk_i.data();
-    std::uint32_t* __restrict disk_j = blk.disk_j.data();
-    const std::uint32_t* __restrict touching = blk.touching.data();
-    const double* __restrict dx_in = blk.contact_dx.data();
-    const double* __restrict dy_in = blk.contact_dy.data();
-    const double* __restrict dist2_in = blk.contact_dist2.data();
-    double* __restrict spring = blk.spring.data();
-    double* __restrict fx = blk.fx.data();
-    double* __restrict fy = blk.fy.data();
-    double* __restrict torque_i = blk.torque_i.data();
-    double* __restrict torque_j = blk.torque_j.data();
-    double* __restrict overlap_out = blk.overlap.data();
+    std::uint32_t* __restrict disk_i = work.disk_i.data();
+    std::uint32_t* __restrict disk_j = work.disk_j.data();
+    const std::uint32_t* __restrict touching = work.touching.data();
+    const double* __restrict dx_in = work.contact_dx.data();
+    const double* __restrict dy_in = work.contact_dy.data();
+    const double* __restrict dist2_in = work.contact_dist2.data();
+    double* __restrict spring = work.spring.data();
+    double* __restrict fx = work.fx.data();
+    double* __restrict fy = work.fy.data();
+    double* __restrict torque_i = work.torque_i.data();
+    double* __restrict torque_j = work.torque_j.data();
+    double* __restrict overlap_out = work.overlap.data();
     const double* xy = &d.position[0].x;
     const double* v = &d.velocity[0].x;
     const double* __restrict omega = d.angular_velocity.data();
@@ -461,15 +456,15 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
 /// Fill the contacts [m, m rounded up to law_lanes) with a harmless one (disk 0 against itself
 /// at unit distance, no spring): the contact law computes them with the real ones, and the
 /// scatter, which stops at m, ignores them.
-std::size_t pad_contacts(std::size_t m, ForceBlock& blk) {
+std::size_t pad_contacts(std::size_t m, ContactChunk& work) {
     const std::size_t end = (m + law_lanes - 1) / law_lanes * law_lanes;
     for (std::size_t k = m; k < end; ++k) {
-        blk.disk_i[k] = 0;
-        blk.disk_j[k] = 0;
-        blk.contact_dx[k] = 1.0;
-        blk.contact_dy[k] = 0.0;
-        blk.contact_dist2[k] = 1.0;
-        blk.spring[k] = 0.0;
+        work.disk_i[k] = 0;
+        work.disk_j[k] = 0;
+        work.contact_dx[k] = 1.0;
+        work.contact_dy[k] = 0.0;
+        work.contact_dist2[k] = 1.0;
+        work.spring[k] = 0.0;
     }
     return end;
 }
@@ -482,19 +477,20 @@ std::size_t pad_contacts(std::size_t m, ForceBlock& blk) {
 /// about one contact each. Restrict pointers so that the chunk arrays' addresses stay in
 /// registers across the stores to the forces.
 void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict chunk_springs,
-                      Vec2* __restrict force, double* __restrict torque, ForceBlock& blk) {
-    const std::uint32_t* __restrict touching = blk.touching.data();
-    const std::uint32_t* __restrict disk_i = blk.disk_i.data();
-    const std::uint32_t* __restrict disk_j = blk.disk_j.data();
-    const double* __restrict spring = blk.spring.data();
-    const double* __restrict fx = blk.fx.data();
-    const double* __restrict fy = blk.fy.data();
-    const double* __restrict torque_i = blk.torque_i.data();
-    const double* __restrict torque_j = blk.torque_j.data();
-    const double* __restrict overlap = blk.overlap.data();
+                      Vec2* __restrict force, double* __restrict torque, ContactChunk& work,
+                      ForceBlock& blk) {
+    const std::uint32_t* __restrict touching = work.touching.data();
+    const std::uint32_t* __restrict disk_i = work.disk_i.data();
+    const std::uint32_t* __restrict disk_j = work.disk_j.data();
+    const double* __restrict spring = work.spring.data();
+    const double* __restrict fx = work.fx.data();
+    const double* __restrict fy = work.fy.data();
+    const double* __restrict torque_i = work.torque_i.data();
+    const double* __restrict torque_j = work.torque_j.data();
+    const double* __restrict overlap = work.overlap.data();
     // Spills go to a chunk-sized buffer first: a push_back in the loop is a call, around which
     // GCC kept every pointer above on the stack and reloaded it per contact.
-    SpilledForce* __restrict spill = blk.chunk_spills.data();
+    SpilledForce* __restrict spill = work.chunk_spills.data();
     std::size_t n_spilled = 0;
     double max_overlap = blk.max_overlap;
     std::int64_t max_overlap_disk = blk.max_overlap_disk;
@@ -539,8 +535,8 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 template <bool ReducedMass>
 void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
                 Disks& d, NeighborList& list, const BlockRange& range, bool find_spring_pairs,
-                ForceBlock& blk) {
-    constexpr std::size_t chunk = ForceBlock::chunk;
+                ForceBlock& blk, ContactChunk& work) {
+    constexpr std::size_t chunk = ContactChunk::chunk;
     // Compact in the screening where more than 30% of this block's pairs touched last time
     // (the break-even measured between the two screen_pairs variants). Speed only: both give
     // the same contact arrays.
@@ -550,14 +546,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     blk.max_overlap = 0.0;
     blk.max_overlap_disk = -1;
     blk.n_contacts = 0;
-    for (auto* v : {&blk.touching, &blk.disk_i, &blk.disk_j}) v->resize(chunk + law_lanes);
-    blk.chunk_spills.resize(chunk);
-    for (auto* v : {&blk.contact_dx, &blk.contact_dy, &blk.contact_dist2, &blk.spring, &blk.fx,
-                    &blk.fy, &blk.torque_i, &blk.torque_j, &blk.overlap})
-        v->resize(chunk + law_lanes);
-#if !defined(GRAINDRAG_AVX512_CONTACTS)
-    for (auto* v : {&blk.dvx, &blk.dvy}) v->resize(chunk + law_lanes);  // contact_kernel needs none
-#endif
+    work.size_for(chunk + law_lanes);
     const Pair* pairs = list.pairs.data();
     double* spring_of = list.pair_spring.data();
     const Vec2* position = d.position.data();
@@ -610,28 +599,28 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         std::size_t m = 0;
 #if defined(GRAINDRAG_AVX512_CONTACTS)
         if (compact) {
-            m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
-            contact_kernel<ReducedMass, true>(m, c0, box, pairs, d, spring_of, law, dt, blk);
+            m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, work);
+            contact_kernel<ReducedMass, true>(m, c0, box, pairs, d, spring_of, law, dt, work);
         } else {
-            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, nullptr, blk);
-            contact_kernel<ReducedMass, false>(m, c0, box, pairs, d, spring_of, law, dt, blk);
+            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, nullptr, work);
+            contact_kernel<ReducedMass, false>(m, c0, box, pairs, d, spring_of, law, dt, work);
         }
 #else
         if (compact) {
-            m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, blk);
+            m = screen_pairs<true>(c0, c1, box, pairs, position, contact_distance, spring_of, work);
         } else {
-            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, nullptr, blk);
-            gather_contacts(m, c0, box, pairs, position, spring_of, blk);
+            m = screen_pairs<false>(c0, c1, box, pairs, position, contact_distance, nullptr, work);
+            gather_contacts(m, c0, box, pairs, position, spring_of, work);
         }
-        const std::size_t padded = pad_contacts(m, blk);
-        relative_velocities(padded, blk.disk_i.data(), blk.disk_j.data(), d.velocity.data(),
-                            blk.dvx.data(), blk.dvy.data());
-        contact_law<ReducedMass>(padded, law, dt, blk.disk_i.data(), blk.disk_j.data(),
-                                 blk.contact_dx.data(), blk.contact_dy.data(),
-                                 blk.contact_dist2.data(), blk.spring.data(), blk.dvx.data(),
-                                 blk.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
-                                 blk.fx.data(), blk.fy.data(), blk.torque_i.data(),
-                                 blk.torque_j.data(), blk.overlap.data());
+        const std::size_t padded = pad_contacts(m, work);
+        relative_velocities(padded, work.disk_i.data(), work.disk_j.data(), d.velocity.data(),
+                            work.dvx.data(), work.dvy.data());
+        contact_law<ReducedMass>(padded, law, dt, work.disk_i.data(), work.disk_j.data(),
+                                 work.contact_dx.data(), work.contact_dy.data(),
+                                 work.contact_dist2.data(), work.spring.data(), work.dvx.data(),
+                                 work.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
+                                 work.fx.data(), work.fy.data(), work.torque_i.data(),
+                                 work.torque_j.data(), work.overlap.data());
 #endif
         if (!compact) {
             // Forget the springs of the last evaluation's contacts in this chunk (the scatter
@@ -643,9 +632,9 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
             const std::size_t noted = blk.next_spring_pairs.size();
             blk.next_spring_pairs.resize(noted + m);
             for (std::size_t k = 0; k < m; ++k)
-                blk.next_spring_pairs[noted + k] = static_cast<std::uint32_t>(c0 + blk.touching[k]);
+                blk.next_spring_pairs[noted + k] = static_cast<std::uint32_t>(c0 + work.touching[k]);
         }
-        scatter_contacts(m, range.row_end, spring_of + c0, force, torque, blk);
+        scatter_contacts(m, range.row_end, spring_of + c0, force, torque, work, blk);
         blk.n_contacts += m;
     }
     if (!compact) std::swap(blk.spring_pairs, blk.next_spring_pairs);
@@ -689,15 +678,30 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 
 }  // namespace
 
+void ContactChunk::size_for(std::size_t n) {
+    for (auto* v : {&touching, &disk_i, &disk_j}) v->resize(n);
+    chunk_spills.resize(n);
+    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring, &fx, &fy, &torque_i,
+                    &torque_j, &overlap})
+        v->resize(n);
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
+    for (auto* v : {&dvx, &dvy}) v->resize(n);  // contact_kernel needs none
+#endif
+}
+
+std::size_t ContactChunk::memory_bytes() const {
+    return heap_bytes(touching) + heap_bytes(disk_i) + heap_bytes(disk_j) + heap_bytes(contact_dx) +
+           heap_bytes(contact_dy) + heap_bytes(contact_dist2) + heap_bytes(spring) + heap_bytes(dvx) +
+           heap_bytes(dvy) + heap_bytes(fx) + heap_bytes(fy) + heap_bytes(torque_i) +
+           heap_bytes(torque_j) + heap_bytes(overlap) + heap_bytes(chunk_spills);
+}
+
 std::size_t ForceScratch::memory_bytes() const {
-    std::size_t bytes = heap_bytes(blocks) + heap_bytes(intruder_force) + heap_bytes(intruder_torque);
+    std::size_t bytes = heap_bytes(blocks) + heap_bytes(chunk_work) + heap_bytes(intruder_force) +
+                        heap_bytes(intruder_torque) + heap_bytes(ranges) + heap_bytes(first_block);
+    for (const ContactChunk& w : chunk_work) bytes += w.memory_bytes();
     for (const ForceBlock& b : blocks)
-        bytes += heap_bytes(b.touching) + heap_bytes(b.disk_i) + heap_bytes(b.disk_j) +
-                 heap_bytes(b.contact_dx) + heap_bytes(b.contact_dy) + heap_bytes(b.contact_dist2) +
-                 heap_bytes(b.spring) + heap_bytes(b.dvx) + heap_bytes(b.dvy) + heap_bytes(b.fx) + heap_bytes(b.fy) + heap_bytes(b.torque_i) +
-                 heap_bytes(b.torque_j) + heap_bytes(b.overlap) + heap_bytes(b.spring_pairs) +
-                 heap_bytes(b.next_spring_pairs) + heap_bytes(b.spilled) +
-                 heap_bytes(b.chunk_spills);
+        bytes += heap_bytes(b.spring_pairs) + heap_bytes(b.next_spring_pairs) + heap_bytes(b.spilled);
     return bytes;
 }
 
@@ -707,6 +711,11 @@ std::size_t force_block_count(std::size_t n_mobile) {
     std::size_t blocks = 1;
     while (blocks < 256 && n_mobile / (2 * blocks) >= 2048) blocks *= 2;
     return blocks;
+}
+
+std::uint32_t force_block_first_row(std::size_t n_mobile, std::size_t n_blocks, std::size_t b) {
+    if (b >= n_blocks) return static_cast<std::uint32_t>(n_mobile);
+    return static_cast<std::uint32_t>((n_mobile * b / n_blocks) & ~std::size_t{7});
 }
 
 void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& scratch) {
@@ -720,9 +729,17 @@ void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& 
     scratch.find_spring_pairs = scratch.springs_list != &list ||
                                 scratch.springs_generation != list.spring_generation ||
                                 scratch.blocks.size() != n_blocks;
+    const bool new_ranges = scratch.find_spring_pairs || scratch.ranges.size() != n_blocks ||
+                            scratch.ranges.back().pair_end != list.pairs.size();
     scratch.springs_list = &list;
     scratch.springs_generation = list.spring_generation;
     scratch.blocks.resize(n_blocks);
+    scratch.chunk_work.resize(static_cast<std::size_t>(max_team_size()));
+    if (new_ranges) {  // two binary searches per block, once per rebuild
+        scratch.ranges.resize(n_blocks);
+        for (std::size_t b = 0; b < n_blocks; ++b)
+            scratch.ranges[b] = block_range(list, disks.n_mobile, n_blocks, b);
+    }
 }
 
 void clear_fixed_forces(Disks& disks) {
@@ -762,22 +779,33 @@ void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, D
                          Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
     const std::size_t n_blocks = scratch.blocks.size();
     const bool reduced_mass = params.contact.damping == contact::DampingModel::reduced_mass;
-    const auto blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
-#pragma omp for schedule(static) nowait
-    for (std::ptrdiff_t b = 0; b < blocks_signed; ++b) {
-        const auto bu = static_cast<std::size_t>(b);
-        const BlockRange range = block_range(list, disks.n_mobile, n_blocks, bu);
+    // This thread's run of blocks: the time loop's split (TeamBalance) where it describes this
+    // team, else an even cut (what `omp for schedule(static)` would give).
+    const auto n_threads = static_cast<std::size_t>(team_size());
+    const auto tid = static_cast<std::size_t>(thread_index());
+    const std::vector<std::size_t>& split = scratch.first_block;
+    const bool use_split = split.size() == n_threads + 1 && split.back() == n_blocks;
+    const std::size_t first = use_split ? split[tid] : n_blocks * tid / n_threads;
+    const std::size_t last = use_split ? split[tid + 1] : n_blocks * (tid + 1) / n_threads;
+    ContactChunk& work = scratch.chunk_work[tid];
+    for (std::size_t b = first; b < last; ++b) {
+        const std::uint64_t start = team_ticks();
         if (reduced_mass)
-            disk_block<true>(params.contact, params.dt, box, disks, list, range,
-                             scratch.find_spring_pairs, scratch.blocks[bu]);
+            disk_block<true>(params.contact, params.dt, box, disks, list, scratch.ranges[b],
+                             scratch.find_spring_pairs, scratch.blocks[b], work);
         else
-            disk_block<false>(params.contact, params.dt, box, disks, list, range,
-                              scratch.find_spring_pairs, scratch.blocks[bu]);
+            disk_block<false>(params.contact, params.dt, box, disks, list, scratch.ranges[b],
+                              scratch.find_spring_pairs, scratch.blocks[b], work);
+        scratch.blocks[b].ticks = team_ticks() - start;
     }
     // The first thread done with its blocks takes the intruder; the caller's region ends with
     // the barrier that finish_forces needs.
 #pragma omp single nowait
-    intruder_contacts(params, box, disks, intruder, list, scratch);
+    {
+        const std::uint64_t start = team_ticks();
+        intruder_contacts(params, box, disks, intruder, list, scratch);
+        scratch.intruder_ticks = team_ticks() - start;
+    }
 }
 
 ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, Disks& disks,

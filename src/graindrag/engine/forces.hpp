@@ -21,6 +21,13 @@ struct ForceStats {
     std::size_t n_contacts = 0;        ///< touching disk–disk pairs
 };
 
+/// The mobile disks [row_begin, row_end) of one force block and their pairs [pair_begin,
+/// pair_end) in the neighbour list.
+struct BlockRange {
+    std::uint32_t row_begin = 0, row_end = 0;
+    std::size_t pair_begin = 0, pair_end = 0;
+};
+
 /// A force on a disk outside the block that found it (see compute_forces), applied after
 /// the blocks in the order it was found.
 struct SpilledForce {
@@ -30,9 +37,10 @@ struct SpilledForce {
     double torque = 0.0;   ///< [k_n d²]
 };
 
-/// Per-block work space of the disk–disk pass, reused across steps.
-/// Cache-line aligned: neighbouring blocks belong to different threads.
-struct alignas(64) ForceBlock {
+/// One thread's work space for the chunk of pairs in hand, reused by every block it runs and
+/// across steps (per thread, not per block: 100 kB per copy, and 16 copies would not fit the
+/// core's L2 cache). Cache-line aligned: the threads' copies lie side by side.
+struct alignas(64) ContactChunk {
     static constexpr std::size_t chunk = 1024;  ///< pairs screened before their contacts run
     // One entry per touching pair k of the current chunk (structure of arrays, so that the
     // contact law runs as one vector loop):
@@ -44,22 +52,32 @@ struct alignas(64) ForceBlock {
     std::vector<double> fx, fy;                 ///< force on i                       [k_n d]
     std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
     std::vector<double> overlap;                ///<                                     [d]
+    std::vector<SpilledForce> chunk_spills;     ///< the chunk's, before they join the block's
+    /// Every array at least `n` long (no allocation once sized).
+    void size_for(std::size_t n);
+    [[nodiscard]] std::size_t memory_bytes() const;
+};
+
+/// Per-block state of the disk–disk pass, kept across steps.
+/// Cache-line aligned: neighbouring blocks belong to different threads.
+struct alignas(64) ForceBlock {
     /// The list's pairs in this block whose spring may be non-zero (those that touched at the
     /// last evaluation), ascending: when such a contact opens its spring is cleared from here,
     /// so that the sparse screening never reads or writes the springs of the other pairs.
     std::vector<std::uint32_t> spring_pairs, next_spring_pairs;
     bool spring_pairs_valid = false;  ///< false after a dense screening (which clears itself)
     std::vector<SpilledForce> spilled;
-    std::vector<SpilledForce> chunk_spills;  ///< the current chunk's, before they join `spilled`
     double max_overlap = 0.0;
     std::int64_t max_overlap_disk = -1;
     std::size_t n_contacts = 0;  ///< touching pairs of the block at the last evaluation
     std::size_t n_pairs = 0;     ///< its candidate pairs then
+    std::uint64_t ticks = 0;     ///< team_ticks() its last evaluation took (TeamBalance)
 };
 
 /// Scratch reused across steps (no allocation per step once sized).
 struct ForceScratch {
     std::vector<ForceBlock> blocks;
+    std::vector<ContactChunk> chunk_work;  ///< one per thread of the largest team
     std::vector<Vec2> intruder_force;     ///< on candidate disk from the intruder
     std::vector<double> intruder_torque;  ///< on the candidate disk
     double intruder_max_overlap = 0.0;    ///< largest disk–intruder δ                [d]
@@ -70,14 +88,24 @@ struct ForceScratch {
     const NeighborList* springs_list = nullptr;
     std::uint64_t springs_generation = 0;
     bool find_spring_pairs = true;  ///< this evaluation finds them (set by prepare_forces)
+    /// Each block's rows and pairs, found by prepare_forces when the list was rebuilt.
+    std::vector<BlockRange> ranges;
+    /// Thread t of a team of T runs the blocks [first_block[t], first_block[t + 1]) (set by the
+    /// time loop from TeamBalance); if it does not describe the team and the blocks, the blocks
+    /// are cut evenly. Never changes a result.
+    std::vector<std::size_t> first_block;
+    std::uint64_t intruder_ticks = 0;  ///< team_ticks() the disk–intruder contacts took
     [[nodiscard]] std::size_t memory_bytes() const;
 };
 
 /// Rows (first disk of a pair) per block: the mobile disks are cut into a fixed number of
-/// contiguous blocks that depends on n_mobile only — never on the thread count or on the
+/// contiguous blocks (force_block_range) that depends on n_mobile only — never on the thread count or on the
 /// neighbour list — so the summation order, and hence every bit of the result, is the same
 /// for any number of threads and across restarts.
 std::size_t force_block_count(std::size_t n_mobile);
+/// First mobile disk of block b of n_blocks (b = n_blocks: n_mobile): n_mobile·b/n_blocks rounded
+/// down to a multiple of 8, so that no cache line of a per-disk array is written by two blocks.
+std::uint32_t force_block_first_row(std::size_t n_mobile, std::size_t n_blocks, std::size_t b);
 
 /// Evaluate all contact forces at the current positions and velocities and update the
 /// springs (so call exactly once per step).

@@ -219,14 +219,19 @@ bool kick_drift_has_team_path(const Disks& disks, const std::vector<Vec2>& refer
 double kick_drift_disks_of_thread(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
                                   double dt, const std::vector<Vec2>& reference,
                                   bool closing_kick_first) {
-    const auto n = static_cast<std::ptrdiff_t>(disks.n_mobile);
-    std::ptrdiff_t begin = 0, end = n;
-#ifdef GRAINDRAG_OPENMP
-    const auto tid = static_cast<std::ptrdiff_t>(omp_get_thread_num());
-    const auto n_threads = static_cast<std::ptrdiff_t>(omp_get_num_threads());
-    begin = n * tid / n_threads;
-    end = n * (tid + 1) / n_threads;
-#endif
+    const std::size_t n = disks.n_mobile;
+    const auto tid = static_cast<std::size_t>(thread_index());
+    const auto n_threads = static_cast<std::size_t>(team_size());
+    return kick_drift_disk_range(box, disks, n * tid / n_threads, n * (tid + 1) / n_threads, h,
+                                 mu_b_g, dt, reference, closing_kick_first);
+}
+
+double kick_drift_disk_range(const geometry::Box& box, Disks& disks, std::size_t first,
+                             std::size_t last, double h, double mu_b_g, double dt,
+                             const std::vector<Vec2>& reference, bool closing_kick_first) {
+    std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(std::min(first, disks.n_mobile));
+    std::ptrdiff_t end = static_cast<std::ptrdiff_t>(std::min(last, disks.n_mobile));
+    if (end <= begin) return 0.0;
     const bool friction = mu_b_g != 0.0;
     std::int64_t max_bits = 0;
 #if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)

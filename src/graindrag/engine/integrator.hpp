@@ -35,6 +35,11 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
 double kick_drift_disks_of_thread(const geometry::Box& box, Disks& disks, double h, double mu_b_g,
                                   double dt, const std::vector<Vec2>& reference,
                                   bool closing_kick_first);
+/// The same for the disks [first, last) (clamped to the mobile ones), which the caller's thread
+/// owns for this step (Simulation::run: the rows of its force blocks).
+double kick_drift_disk_range(const geometry::Box& box, Disks& disks, std::size_t first,
+                             std::size_t last, double h, double mu_b_g, double dt,
+                             const std::vector<Vec2>& reference, bool closing_kick_first);
 /// False on the rare paths (external loads, no rebuild reference), which kick_drift_disks
 /// handles with separate passes.
 bool kick_drift_has_team_path(const Disks& disks, const std::vector<Vec2>& reference);

@@ -10,6 +10,7 @@
 
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/integrator.hpp"
+#include "graindrag/engine/team_balance.hpp"
 
 namespace graindrag::engine {
 
@@ -84,6 +85,13 @@ void Simulation::run(std::uint64_t n_steps) {
         // to its force blocks. The same arithmetic as kick_drift_disks then compute_forces.
         prepare_forces(d, list_, scratch_);
         clear_fixed_forces(d);
+        // Thread t takes the force blocks [split[t], split[t + 1]) and kicks and drifts their
+        // disks, so each disk's cache lines stay on one core; TeamBalance moves the split
+        // towards the faster core (the result is the same for any split).
+        const std::size_t n_blocks = scratch_.blocks.size();
+        const std::size_t n_team = team_size_for(d.size());
+        scratch_.first_block = balance_.partition(n_team, n_blocks);
+        const std::vector<std::size_t>& split = scratch_.first_block;
         // Each thread's max |Δr|² in a cache line of its own; after the barrier every thread
         // takes the max of them all, the same exact value (a max is order-free), and the same
         // branch. The `omp critical` this replaced, entered by both threads at nearly the same
@@ -93,12 +101,20 @@ void Simulation::run(std::uint64_t n_steps) {
         ThreadMax* thread_max = thread_max_.data();
         bool stale = false;
         const auto team_step = [&] {
-            const int tid = thread_index();
-            thread_max[tid].value = kick_drift_disks_of_thread(state_.box, d, h, mu_b_g, dt,
-                                                              list_.reference_positions(), fused);
+            const auto tid = static_cast<std::size_t>(thread_index());
+            const auto n_threads = static_cast<std::size_t>(team_size());
+            const bool own_split = split.size() == n_threads + 1;
+            const std::size_t first = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid])
+                                                : d.n_mobile * tid / n_threads;
+            const std::size_t last = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid + 1])
+                                               : d.n_mobile * (tid + 1) / n_threads;
+            const std::uint64_t start = team_ticks();
+            thread_max[tid].value = kick_drift_disk_range(state_.box, d, first, last, h, mu_b_g, dt,
+                                                          list_.reference_positions(), fused);
+            thread_max[tid].kick_drift_ticks = team_ticks() - start;
 #pragma omp barrier
             double max_displacement2 = 0.0;
-            for (int t = 0, n_threads = team_size(); t < n_threads; ++t)
+            for (std::size_t t = 0; t < n_threads; ++t)
                 max_displacement2 = std::max(max_displacement2, thread_max[t].value);
             const bool stale_here = list_.stale(max_displacement2, d, state_.intruder);
             if (!stale_here) disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
@@ -111,6 +127,7 @@ void Simulation::run(std::uint64_t n_steps) {
             evaluate_forces(/*mobile_forces_cleared=*/true);  // throws as above
         } else {
             stats_ = finish_forces(d, state_.intruder, list_, scratch_);
+            if (n_team > 1) record_team_loads(n_team);
             check_force_stats();
         }
     }
@@ -118,6 +135,34 @@ void Simulation::run(std::uint64_t n_steps) {
         kick_disks(d, h, mu_b_g);
         kick_intruder(state_.intruder, h);
     }
+}
+
+void Simulation::record_team_loads(std::size_t n_team) {
+    const std::size_t n_blocks = scratch_.blocks.size();
+    block_loads_.resize(n_blocks);
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+        const ForceBlock& blk = scratch_.blocks[b];
+        const BlockRange& r = scratch_.ranges[b];
+        BlockLoad& load = block_loads_[b];
+        load.rows = r.row_end - r.row_begin;
+        // Work in units of a screened pair; a disk's kick-drift costs about as much as a pair's
+        // screening, a contact's law and scatter about six (perf, disk-only bed at N = 10⁴).
+        load.work = static_cast<double>(load.rows + blk.n_pairs + 6 * blk.n_contacts);
+        load.ticks = static_cast<double>(blk.ticks);
+    }
+    kick_drift_ticks_.resize(n_team);
+    for (std::size_t t = 0; t < n_team; ++t)
+        kick_drift_ticks_[t] = static_cast<double>(thread_max_[t].kick_drift_ticks);
+    balance_.record(block_loads_, kick_drift_ticks_,
+                    state_.intruder.present ? static_cast<double>(scratch_.intruder_ticks) : 0.0);
+}
+
+void Simulation::pin_team_split(std::vector<std::size_t> first_block) {
+    const std::size_t n_blocks = force_block_count(state_.disks.n_mobile);
+    if (first_block.size() < 2 || first_block.back() != n_blocks)
+        throw ConfigError(fmt::format("pin_team_split: the split must end at the {} force blocks", n_blocks));
+    balance_.partition(first_block.size() - 1, n_blocks);
+    balance_.pin(std::move(first_block));
 }
 
 void Simulation::check_finite() const {

@@ -8,6 +8,7 @@
 #include "graindrag/engine/forces.hpp"
 #include "graindrag/engine/params.hpp"
 #include "graindrag/engine/state.hpp"
+#include "graindrag/engine/team_balance.hpp"
 
 namespace graindrag::engine {
 
@@ -50,7 +51,13 @@ public:
         return state_.disks.memory_bytes() + list_.memory_bytes() + scratch_.memory_bytes();
     }
 
+    /// Fix which force blocks each thread of the team runs (TeamBalance::pin; tests and
+    /// benchmarks): thread t takes [first_block[t], first_block[t + 1]). Results do not change.
+    void pin_team_split(std::vector<std::size_t> first_block);
+
 private:
+    /// Hand the step's measured block and kick-drift times to balance_.
+    void record_team_loads(std::size_t n_team);
     void evaluate_forces(bool mobile_forces_cleared = false);
     /// Throws SimulationError on a centre inside the intruder or a blow-up overlap in stats_.
     void check_force_stats() const;
@@ -62,8 +69,12 @@ private:
     /// One thread's max |Δr|² of the step, on a cache line of its own.
     struct alignas(64) ThreadMax {
         double value = 0.0;
+        std::uint64_t kick_drift_ticks = 0;  ///< the thread's kick-drift time this step
     };
     std::vector<ThreadMax> thread_max_;
+    TeamBalance balance_;
+    std::vector<BlockLoad> block_loads_;
+    std::vector<double> kick_drift_ticks_;
 };
 
 }  // namespace graindrag::engine
