@@ -858,6 +858,26 @@ ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborL
     return stats;
 }
 
+void finish_forces_of_rows(Disks& disks, const Intruder& intruder, const NeighborList& list,
+                           const ForceScratch& scratch, std::uint32_t first, std::uint32_t last) {
+    // finish_forces's additions restricted to the disks [first, last): each disk receives the
+    // same spills in the same order, then its intruder force.
+    for (const ForceBlock& blk : scratch.blocks)
+        for (const SpilledForce& s : blk.spilled)
+            if (s.disk >= first && s.disk < last) {
+                disks.force[s.disk] += Vec2{s.force_x, s.force_y};
+                disks.torque[s.disk] += s.torque;
+            }
+    if (!intruder.present) return;
+    const std::vector<std::uint32_t>& candidates = list.intruder_candidates;
+    const auto k0 = static_cast<std::size_t>(
+        std::lower_bound(candidates.begin(), candidates.end(), first) - candidates.begin());
+    for (std::size_t k = k0; k < candidates.size() && candidates[k] < last; ++k) {
+        disks.force[candidates[k]] += scratch.intruder_force[k];
+        disks.torque[candidates[k]] += scratch.intruder_torque[k];
+    }
+}
+
 double contact_potential_energy(const EngineParams& params, const geometry::Box& box,
                                 const Disks& disks, const Intruder& intruder,
                                 const NeighborList& list) {

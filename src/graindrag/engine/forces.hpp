@@ -141,6 +141,12 @@ void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, D
 ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborList& list,
                          const ForceScratch& scratch);
 
+/// finish_forces's spills and intruder forces for the disks [first, last) only, the same
+/// additions in the same order (a team's threads finish their own disks in parallel; the fixed
+/// grains and the statistics are left to finish_forces).
+void finish_forces_of_rows(Disks& disks, const Intruder& intruder, const NeighborList& list,
+                           const ForceScratch& scratch, std::uint32_t first, std::uint32_t last);
+
 /// Elastic energy stored in the contacts: Σ ½ k_n δ² + ½ k_t ξ² over disk–disk and
 /// disk–intruder contacts (for the energy-conservation checks; O(pairs), not in the time loop).
 double contact_potential_energy(const EngineParams& params, const geometry::Box& box,

@@ -61,14 +61,20 @@ void Simulation::run(std::uint64_t n_steps) {
     Disks& d = state_.disks;
     // The springs a checkpoint_state() call copied out go stale now: state() never shows them.
     if (!state_.springs.empty()) std::vector<SpringRecord>().swap(state_.springs);
-    for (std::uint64_t s = 0; s < n_steps; ++s) {
+    for (std::uint64_t s = 0; s < n_steps;) {
         const bool fused = s > 0;
+        const bool team_path = kick_drift_has_team_path(d, list_.reference_positions());
+        if (team_path && team_size_for(d.size()) > 1) {
+            s += run_team_steps(n_steps - s, fused);  // as many steps as one team can take
+            continue;
+        }
+        ++s;
         if (fused) kick_intruder(state_.intruder, h);  // the closing kick of step s − 1
         kick_intruder(state_.intruder, h);
         drift_intruder(state_.intruder, dt);  // independent of the disks' kick-drift
         state_.step += 1;
         state_.time += dt;
-        if (!kick_drift_has_team_path(d, list_.reference_positions())) {  // rare paths
+        if (!team_path) {  // rare paths
             const double max_displacement2 =
                 kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions(), fused);
             if (list_.stale(max_displacement2, d, state_.intruder))
@@ -78,56 +84,20 @@ void Simulation::run(std::uint64_t n_steps) {
             evaluate_forces(/*mobile_forces_cleared=*/true);
             continue;
         }
-        // One parallel region for the kick-drift and the disk–disk forces (a fork-join costs
-        // ~3 µs on this machine, a barrier ~1.3): every thread kicks and drifts its range
-        // (leaving its forces at zero), the max displacement is combined, and unless the list
-        // went stale (then the rebuild and the force pass follow outside) each thread goes on
-        // to its force blocks. The same arithmetic as kick_drift_disks then compute_forces.
+        // One thread: the kick-drift and the disk–disk forces of the team path without any
+        // OpenMP region (run_in_team calls them directly; even a one-thread region cost
+        // microseconds per step).
         prepare_forces(d, list_, scratch_);
         clear_fixed_forces(d);
-        // Thread t takes the force blocks [split[t], split[t + 1]) and kicks and drifts their
-        // disks, so each disk's cache lines stay on one core; TeamBalance moves the split
-        // towards the faster core (the result is the same for any split).
-        const std::size_t n_blocks = scratch_.blocks.size();
-        const std::size_t n_team = team_size_for(d.size());
-        scratch_.first_block = balance_.partition(n_team, n_blocks);
-        const std::vector<std::size_t>& split = scratch_.first_block;
-        // Each thread's max |Δr|² in a cache line of its own; after the barrier every thread
-        // takes the max of them all, the same exact value (a max is order-free), and the same
-        // branch. The `omp critical` this replaced, entered by both threads at nearly the same
-        // moment, cost several µs per step here (2 threads: 167 → 195 M particle-steps/s).
-        if (thread_max_.size() < static_cast<std::size_t>(max_team_size()))
-            thread_max_.resize(static_cast<std::size_t>(max_team_size()));
-        ThreadMax* thread_max = thread_max_.data();
-        bool stale = false;
-        const auto team_step = [&] {
-            const auto tid = static_cast<std::size_t>(thread_index());
-            const auto n_threads = static_cast<std::size_t>(team_size());
-            const bool own_split = split.size() == n_threads + 1;
-            const std::size_t first = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid])
-                                                : d.n_mobile * tid / n_threads;
-            const std::size_t last = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid + 1])
-                                               : d.n_mobile * (tid + 1) / n_threads;
-            const std::uint64_t start = team_ticks();
-            thread_max[tid].value = kick_drift_disk_range(state_.box, d, first, last, h, mu_b_g, dt,
-                                                          list_.reference_positions(), fused);
-            thread_max[tid].kick_drift_ticks = team_ticks() - start;
-#pragma omp barrier
-            double max_displacement2 = 0.0;
-            for (std::size_t t = 0; t < n_threads; ++t)
-                max_displacement2 = std::max(max_displacement2, thread_max[t].value);
-            const bool stale_here = list_.stale(max_displacement2, d, state_.intruder);
-            if (!stale_here) disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
-#pragma omp master
-            stale = stale_here;
-        };
-        run_in_team(d.size(), team_step);
-        if (stale) {
+        scratch_.first_block.clear();
+        const double max_displacement2 = kick_drift_disk_range(
+            state_.box, d, 0, d.n_mobile, h, mu_b_g, dt, list_.reference_positions(), fused);
+        if (list_.stale(max_displacement2, d, state_.intruder)) {
             list_.build(state_.box, d, state_.intruder, params_.skin);
             evaluate_forces(/*mobile_forces_cleared=*/true);  // throws as above
         } else {
+            run_in_team(0, [&] { disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_); });
             stats_ = finish_forces(d, state_.intruder, list_, scratch_);
-            if (n_team > 1) record_team_loads(n_team);
             check_force_stats();
         }
     }
@@ -137,7 +107,104 @@ void Simulation::run(std::uint64_t n_steps) {
     }
 }
 
-void Simulation::record_team_loads(std::size_t n_team) {
+std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_first) {
+    // One parallel region for up to max_steps steps, with two barriers per step: after the
+    // kick-drift (the max displacement is combined and the neighbour positions are current)
+    // and after the forces. Thread t owns the disks of its run of force blocks (TeamBalance's
+    // split, fixed for the region): at the start of each step it adds to them the previous
+    // step's spills and intruder forces (finish_forces_of_rows: the same additions in the same
+    // order as finish_forces, so every bit of the result is the same), then kicks and drifts
+    // them, so neither the spills nor a fork-join run serially between steps. The region ends
+    // at max_steps, at a step whose list went stale (its rebuild and forces follow here), or at
+    // a blow-up (finish_forces and the check follow here, and throw).
+    const double dt = params_.dt, h = 0.5 * dt;
+    const double mu_b_g = params_.basal_mu * params_.gravity;
+    Disks& d = state_.disks;
+    prepare_forces(d, list_, scratch_);
+    clear_fixed_forces(d);  // no spills reach the fixed grains before the region's end
+    const std::size_t n_blocks = scratch_.blocks.size();
+    const std::size_t n_team = team_size_for(d.size());
+    scratch_.first_block = balance_.partition(n_team, n_blocks);
+    const std::vector<std::size_t>& split = scratch_.first_block;
+    if (thread_max_.size() < static_cast<std::size_t>(max_team_size()))
+        thread_max_.resize(static_cast<std::size_t>(max_team_size()));
+    ThreadMax* thread_max = thread_max_.data();
+    std::uint64_t done = 0;
+    bool stale = false;
+#ifdef GRAINDRAG_OPENMP
+#pragma omp parallel
+#endif
+    {
+        const auto tid = static_cast<std::size_t>(thread_index());
+        const auto n_threads = static_cast<std::size_t>(team_size());
+        const bool own_split = split.size() == n_threads + 1;
+        const std::uint32_t first = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid])
+                                              : static_cast<std::uint32_t>(d.n_mobile * tid / n_threads);
+        const std::uint32_t last = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid + 1])
+                                             : static_cast<std::uint32_t>(d.n_mobile * (tid + 1) / n_threads);
+        for (std::uint64_t s = 0; s < max_steps; ++s) {
+            const bool fused = s > 0 || fused_first;
+            if (s > 0) finish_forces_of_rows(d, state_.intruder, list_, scratch_, first, last);
+#ifdef GRAINDRAG_OPENMP
+#pragma omp master
+#endif
+            {
+                if (fused) kick_intruder(state_.intruder, h);
+                kick_intruder(state_.intruder, h);
+                drift_intruder(state_.intruder, dt);
+                state_.step += 1;
+                state_.time += dt;
+            }
+            const std::uint64_t start = team_ticks();
+            thread_max[tid].value = kick_drift_disk_range(state_.box, d, first, last, h, mu_b_g, dt,
+                                                          list_.reference_positions(), fused);
+            thread_max[tid].kick_drift_ticks[s & 1] = team_ticks() - start;
+#ifdef GRAINDRAG_OPENMP
+#pragma omp barrier
+#endif
+            // Every thread takes the same max (order-free) and so the same branches below.
+            double max_displacement2 = 0.0;
+            for (std::size_t t = 0; t < n_threads; ++t)
+                max_displacement2 = std::max(max_displacement2, thread_max[t].value);
+            if (list_.stale(max_displacement2, d, state_.intruder)) {
+#ifdef GRAINDRAG_OPENMP
+#pragma omp master
+#endif
+                {
+                    stale = true;
+                    done = s + 1;
+                }
+                break;
+            }
+            disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
+#ifdef GRAINDRAG_OPENMP
+#pragma omp barrier
+#endif
+            bool blow_up = scratch_.inside_intruder >= 0 || scratch_.intruder_max_overlap > params_.max_overlap;
+            for (const ForceBlock& blk : scratch_.blocks) blow_up |= blk.max_overlap > params_.max_overlap;
+#ifdef GRAINDRAG_OPENMP
+#pragma omp master
+#endif
+            {
+                done = s + 1;
+                scratch_.find_spring_pairs = false;  // the list is the same until the region ends
+                if (!blow_up && balance_.partition(n_threads, n_blocks) == split)
+                    record_team_loads(n_threads, s & 1);
+            }
+            if (blow_up) break;
+        }
+    }
+    if (stale) {
+        list_.build(state_.box, d, state_.intruder, params_.skin);
+        evaluate_forces(/*mobile_forces_cleared=*/true);  // throws with the state of this step
+    } else {
+        stats_ = finish_forces(d, state_.intruder, list_, scratch_);
+        check_force_stats();
+    }
+    return done;
+}
+
+void Simulation::record_team_loads(std::size_t n_team, std::size_t parity) {
     const std::size_t n_blocks = scratch_.blocks.size();
     block_loads_.resize(n_blocks);
     for (std::size_t b = 0; b < n_blocks; ++b) {
@@ -152,7 +219,7 @@ void Simulation::record_team_loads(std::size_t n_team) {
     }
     kick_drift_ticks_.resize(n_team);
     for (std::size_t t = 0; t < n_team; ++t)
-        kick_drift_ticks_[t] = static_cast<double>(thread_max_[t].kick_drift_ticks);
+        kick_drift_ticks_[t] = static_cast<double>(thread_max_[t].kick_drift_ticks[parity]);
     balance_.record(block_loads_, kick_drift_ticks_,
                     state_.intruder.present ? static_cast<double>(scratch_.intruder_ticks) : 0.0);
 }

@@ -56,8 +56,10 @@ public:
     void pin_team_split(std::vector<std::size_t> first_block);
 
 private:
-    /// Hand the step's measured block and kick-drift times to balance_.
-    void record_team_loads(std::size_t n_team);
+    /// Steps [0, max_steps) of run() on a team of threads; returns how many it completed.
+    std::uint64_t run_team_steps(std::uint64_t max_steps, bool fused_first);
+    /// Hand the step's measured block and kick-drift times (slot `parity`) to balance_.
+    void record_team_loads(std::size_t n_team, std::size_t parity);
     void evaluate_forces(bool mobile_forces_cleared = false);
     /// Throws SimulationError on a centre inside the intruder or a blow-up overlap in stats_.
     void check_force_stats() const;
@@ -69,7 +71,9 @@ private:
     /// One thread's max |Δr|² of the step, on a cache line of its own.
     struct alignas(64) ThreadMax {
         double value = 0.0;
-        std::uint64_t kick_drift_ticks = 0;  ///< the thread's kick-drift time this step
+        /// The thread's kick-drift time, by step parity (the master reads one step's while the
+        /// thread already times the next).
+        std::uint64_t kick_drift_ticks[2] = {0, 0};
     };
     std::vector<ThreadMax> thread_max_;
     TeamBalance balance_;
