@@ -7,6 +7,8 @@
 
 #ifdef GRAINDRAG_OPENMP
 #include <omp.h>
+
+#include <fmt/format.h>
 #endif
 
 #include "../support/two_body.hpp"
@@ -151,6 +153,54 @@ TEST(Determinism, TeamSplitOfTheForceBlocksDoesNotChangeTheResult) {
     Simulation bad(model(), start);
     EXPECT_THROW(bad.pin_team_split({0, 1, 3}), graindrag::ConfigError);
     omp_set_num_threads(saved);
+}
+
+// A blow-up (an overlap above params.max_overlap) stops the run at the step where it happens,
+// with that step's forces complete, on one thread and inside the two-thread team alike.
+TEST(Determinism, BlowUpStopsAtTheSameStepAndStateOnAnyThreadCount) {
+    SystemParams sys{.n_grains = 8400};
+    IntruderParams in{.angle = 0.3, .drag_force = 0.2};
+    const State start = build_packed_state(sys, in, PackingParams{.seed = 4, .velocity_spread = 0.01});
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    // The bound: just below the largest overlap of 300 steps, so that it is crossed mid-run.
+    double largest = 0.0;
+    std::uint64_t largest_at = 0;
+    {
+        Simulation probe(model(), start);
+        for (std::uint64_t s = 1; s <= 300; ++s) {
+            probe.step();
+            if (probe.last_force_stats().max_overlap > largest) {
+                largest = probe.last_force_stats().max_overlap;
+                largest_at = s;
+            }
+        }
+    }
+    ASSERT_GT(largest_at, 20u) << "the largest overlap must come after some steps";
+    EngineParams strict = model();
+    strict.max_overlap = largest * (1.0 - 1e-9);
+    std::vector<State> stopped;
+    for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        Simulation sim(strict, start);
+        try {
+            sim.run(300);
+            ADD_FAILURE() << threads << " threads: no blow-up reported";
+        } catch (const graindrag::SimulationError& e) {
+            EXPECT_NE(std::string(e.what()).find(fmt::format("step {}:", sim.state().step)), std::string::npos)
+                << e.what();
+            EXPECT_GT(sim.last_force_stats().max_overlap, strict.max_overlap);
+        }
+        EXPECT_LE(sim.state().step, largest_at);
+        EXPECT_GT(sim.state().step, 1u);
+        stopped.push_back(sim.state());
+    }
+    omp_set_num_threads(saved);
+    expect_identical(stopped[0], stopped[1]);
+    for (std::size_t i = 0; i < stopped[0].disks.size(); ++i) {
+        ASSERT_EQ(stopped[0].disks.force[i], stopped[1].disks.force[i]) << "disk " << i;
+        ASSERT_EQ(stopped[0].disks.torque[i], stopped[1].disks.torque[i]) << "disk " << i;
+    }
 }
 
 // The same in a sparse, stirred bed, where the blocks take the sparse screening (fewer than 30%
