@@ -241,19 +241,20 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
             const __m512d sum_r = _mm512_loadu_pd(contact_distance + p);
             const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(sum_r, sum_r), _CMP_LT_OQ);
             const std::size_t q = p - c0;
-            _mm256_mask_compressstoreu_epi32(
-                touching + m, touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q))));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(touching + m),
+                                _mm256_maskz_compress_epi32(
+                                    touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q)))));
             if constexpr (Compact) {
                 __m256i i8, j8;
                 split_pairs8(_mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p)), i8, j8);
-                _mm256_mask_compressstoreu_epi32(disk_i + m, touch, i8);
-                _mm256_mask_compressstoreu_epi32(disk_j + m, touch, j8);
-                _mm512_mask_compressstoreu_pd(dx_out + m, touch, dx);
-                _mm512_mask_compressstoreu_pd(dy_out + m, touch, dy);
-                _mm512_mask_compressstoreu_pd(dist2_out + m, touch, d2);
+                _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + m), _mm256_maskz_compress_epi32(touch, i8));
+                _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + m), _mm256_maskz_compress_epi32(touch, j8));
+                _mm512_storeu_pd(dx_out + m, _mm512_maskz_compress_pd(touch, dx));
+                _mm512_storeu_pd(dy_out + m, _mm512_maskz_compress_pd(touch, dy));
+                _mm512_storeu_pd(dist2_out + m, _mm512_maskz_compress_pd(touch, d2));
                 const __m512d xi = _mm512_loadu_pd(spring_of + p);
                 _mm512_storeu_pd(spring_of + p, _mm512_maskz_mov_pd(touch, xi));
-                _mm512_mask_compressstoreu_pd(spring + m, touch, xi);
+                _mm512_storeu_pd(spring + m, _mm512_maskz_compress_pd(touch, xi));
             }
             m += static_cast<std::size_t>(__builtin_popcount(touch));
         }

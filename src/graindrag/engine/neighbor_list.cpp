@@ -135,7 +135,9 @@ std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2
         const __mmask8 keep = static_cast<__mmask8>(
             lanes & _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ) &
             _mm256_cmpgt_epu32_mask(j, iv));
-        _mm256_mask_compressstoreu_epi32(row + m, keep, j);
+        // A compress in registers and a plain store (row has 8 entries of slack): the memory
+        // form of the compress was the slowest instruction of this loop on this CPU.
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(row + m), _mm256_maskz_compress_epi32(keep, j));
         m += static_cast<std::size_t>(__builtin_popcount(keep));
     }
 #endif
