@@ -203,7 +203,7 @@ std::size_t NeighborList::memory_bytes() const {
                         heap_bytes(old_pairs_) + heap_bytes(old_springs_) + heap_bytes(old_candidates_) +
                         heap_bytes(cell_of_) + heap_bytes(cell_start_) + heap_bytes(cell_members_) +
                         heap_bytes(cell_position_) + heap_bytes(cell_radius_) + heap_bytes(thread_pairs_);
-    for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows.pairs);
+    for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows.pairs) + heap_bytes(rows.cell_slot);
     return bytes;
 }
 
@@ -223,33 +223,58 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     const double inv_cell_x = 1.0 / cell_x, inv_cell_y = 1.0 / cell_y;
     auto& cell_of = cell_of_;
     auto& cell_start = cell_start_;
-    cell_of.resize(n);
-    cell_start.assign(static_cast<std::size_t>(ncx * ncy) + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec2 p = disks.position[i];
-        const int cx = std::clamp(static_cast<int>((p.x + 0.5 * box.length_x) * inv_cell_x), 0, ncx - 1);
-        const int cy = std::clamp(static_cast<int>((p.y - y0) * inv_cell_y), 0, ncy - 1);
-        cell_of[i] = cy * ncx + cx;
-        ++cell_start[static_cast<std::size_t>(cell_of[i]) + 1];
-    }
-    for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
-    // Members of each cell in increasing index, with their position and radius copied in cell
-    // order, so that the stencil loops read contiguous memory.
     auto& cell_members = cell_members_;
     auto& cell_position = cell_position_;
     auto& cell_radius = cell_radius_;
+    const auto n_cells = static_cast<std::size_t>(ncx) * static_cast<std::size_t>(ncy);
+    cell_of.resize(n);
+    cell_start.resize(n_cells + 1);
     cell_members.resize(n);
     cell_position.resize(n);
     cell_radius.resize(n);
-    {
-        auto fill = cell_start;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const std::uint32_t k = fill[static_cast<std::size_t>(cell_of[i])]++;
-            cell_members[k] = i;
+    if (thread_pairs_.size() < team_size_for(n)) thread_pairs_.resize(team_size_for(n));
+    // Counting sort of the disks into cells, each thread over one contiguous range of disks:
+    // its counts per cell, then (one thread) every thread's first slot in every cell, then each
+    // thread places its disks. Members of a cell come in increasing index, as in a serial sort,
+    // with their position and radius copied in cell order so that the stencil loops below read
+    // contiguous memory. (Serially on 2 threads the binning read the positions from the other
+    // core's cache: 146 µs against 55 µs on 1 thread.)
+    run_in_team(n, [&] {
+        const auto tid = static_cast<std::size_t>(thread_index());
+        const auto n_threads = static_cast<std::size_t>(team_size());
+        const std::size_t begin = n * tid / n_threads, end = n * (tid + 1) / n_threads;
+        auto& slot = thread_pairs_[tid].cell_slot;
+        slot.assign(n_cells, 0);
+        for (std::size_t i = begin; i < end; ++i) {
+            const Vec2 p = disks.position[i];
+            const int cx = std::clamp(static_cast<int>((p.x + 0.5 * box.length_x) * inv_cell_x), 0, ncx - 1);
+            const int cy = std::clamp(static_cast<int>((p.y - y0) * inv_cell_y), 0, ncy - 1);
+            cell_of[i] = cy * ncx + cx;
+            ++slot[static_cast<std::size_t>(cell_of[i])];
+        }
+#ifdef GRAINDRAG_OPENMP
+#pragma omp barrier
+#pragma omp single
+#endif
+        {
+            std::uint32_t next = 0;
+            for (std::size_t c = 0; c < n_cells; ++c) {
+                cell_start[c] = next;
+                for (std::size_t t = 0; t < n_threads; ++t) {
+                    const std::uint32_t count = thread_pairs_[t].cell_slot[c];
+                    thread_pairs_[t].cell_slot[c] = next;
+                    next += count;
+                }
+            }
+            cell_start[n_cells] = next;
+        }
+        for (std::size_t i = begin; i < end; ++i) {
+            const std::uint32_t k = slot[static_cast<std::size_t>(cell_of[i])]++;
+            cell_members[k] = static_cast<std::uint32_t>(i);
             cell_position[k] = disks.position[i];
             cell_radius[k] = disks.radius[i];
         }
-    }
+    });
     // Rows i are independent: each thread builds the rows of one contiguous range of i, and the
     // ranges are concatenated in order, so the list is canonical for any thread count.
     const auto n_rows = static_cast<std::int64_t>(n);

@@ -81,6 +81,7 @@ private:
     /// and vector headers sharing a line made every push_back a cache-line transfer.
     struct alignas(64) ThreadRows {
         std::vector<Pair> pairs;
+        std::vector<std::uint32_t> cell_slot;  ///< the binning's counts, then next slots, per cell
     };
     std::vector<ThreadRows> thread_pairs_;
     std::vector<int> cell_of_;

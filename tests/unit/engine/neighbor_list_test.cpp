@@ -4,6 +4,11 @@
 
 #include <set>
 #include <utility>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/neighbor_list.hpp"
@@ -55,6 +60,37 @@ TEST(NeighborList, MatchesBruteForceSearch) {
         EXPECT_TRUE(across_seam) << "the test should exercise periodic images";
     }
 }
+
+#ifdef _OPENMP
+// Above min_disks_for_threads the binning and the rows are built by a team: the list must be
+// the same, pair for pair and in the same order, on any thread count, and still the brute-force
+// set.
+TEST(NeighborList, SameListOnAnyThreadCount) {
+    const geometry::Box box{61.3, 52.9, false};
+    const Disks d = random_disks(box, 3000, 11);
+    ASSERT_GE(d.size(), min_disks_for_threads);
+    const int saved = omp_get_max_threads();
+    std::vector<std::vector<Pair>> lists;
+    for (int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        NeighborList list;
+        list.build(box, d, Intruder{}, 0.3);
+        list.build(box, d, Intruder{}, 0.3);  // a second build reuses the work space
+        lists.push_back(list.pairs);
+    }
+    omp_set_num_threads(saved);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> found;
+    for (const auto& p : lists[0]) found.insert({p.i, p.j});
+    EXPECT_EQ(found, brute_force(box, d, 0.3));
+    for (std::size_t t = 1; t < lists.size(); ++t) {
+        ASSERT_EQ(lists[t].size(), lists[0].size()) << "threads " << t + 1;
+        for (std::size_t p = 0; p < lists[0].size(); ++p) {
+            ASSERT_EQ(lists[t][p].i, lists[0][p].i) << "pair " << p;
+            ASSERT_EQ(lists[t][p].j, lists[0][p].j) << "pair " << p;
+        }
+    }
+}
+#endif
 
 TEST(NeighborList, PairsAreInCanonicalOrder) {
     const geometry::Box box{30.0, 30.0, true};
