@@ -207,10 +207,13 @@ inline double distance2(Vec2 r) {
 ///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): only q is compress-stored,
 ///    and gather_contacts recomputes r_ij and |r_ij|² and copies the rest for the touching pairs
 ///    alone. Seven compress-stores per eight pairs cost more than that (1.1× the whole step
-///    there), and so did three plain stores per pair of r_ij and |r_ij|² (1.03×). The springs
-///    are left alone: disk_block clears those of the contacts that opened.
-/// With AVX-512: eight pairs per iteration without gathers; the scalar loop remains for the
-/// tail and for other CPUs.
+///    there with the memory form of the compress; 1.036× in registers, session 6), and so did
+///    three plain stores per pair of r_ij and |r_ij|² (1.03×). The springs are left alone:
+///    disk_block clears those of the contacts that opened.
+/// With AVX-512: eight pairs per iteration without gathers, each "compress-store" a compress in
+/// registers and a full-width store (the arrays have law_lanes of slack; the memory form of
+/// vpcompress was the slowest instruction of the loop on this CPU); the scalar loop remains
+/// for the tail and for other CPUs.
 template <bool Compact>
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
