@@ -354,8 +354,9 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const double* __restrict dy_in = work.contact_dy.data();
     const double* __restrict dist2_in = work.contact_dist2.data();
     double* __restrict spring = work.spring.data();
-    double* __restrict fx = work.fx.data();
-    double* __restrict fy = work.fy.data();
+    double* __restrict force_xy = work.force_xy.data();
+    const __m512i xy_first = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
+    const __m512i xy_second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
     double* __restrict torque_i = work.torque_i.data();
     double* __restrict torque_j = work.torque_j.data();
     double* __restrict overlap_out = work.overlap.data();
@@ -447,8 +448,11 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
                         : zero;
         _mm512_storeu_pd(spring + k, _mm512_mask_blend_pd(sliding, stretched, slid_spring));
         // F = F_n n + F_t t on i; τ_i = −a_i F_t, τ_j = −a_j F_t.
-        _mm512_storeu_pd(fx + k, _mm512_fmsub_pd(normal, nx, _mm512_mul_pd(tangential, ny)));
-        _mm512_storeu_pd(fy + k, _mm512_fmadd_pd(normal, ny, _mm512_mul_pd(tangential, nx)));
+        // (F_x, F_y) interleaved per contact, for the scatter's one 128-bit load per contact.
+        const __m512d f_x = _mm512_fmsub_pd(normal, nx, _mm512_mul_pd(tangential, ny));
+        const __m512d f_y = _mm512_fmadd_pd(normal, ny, _mm512_mul_pd(tangential, nx));
+        _mm512_storeu_pd(force_xy + 2 * k, _mm512_permutex2var_pd(f_x, xy_first, f_y));
+        _mm512_storeu_pd(force_xy + 2 * k + 8, _mm512_permutex2var_pd(f_x, xy_second, f_y));
         _mm512_storeu_pd(torque_i + k, _mm512_xor_pd(_mm512_mul_pd(a_i, tangential), sign));
         _mm512_storeu_pd(torque_j + k, _mm512_xor_pd(_mm512_mul_pd(a_j, tangential), sign));
         _mm512_storeu_pd(overlap_out + k, overlap);
@@ -487,8 +491,12 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     const std::uint32_t* __restrict disk_i = work.disk_i.data();
     const std::uint32_t* __restrict disk_j = work.disk_j.data();
     const double* __restrict spring = work.spring.data();
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+    const double* __restrict force_xy = work.force_xy.data();  // contact_kernel's (F_x, F_y)
+#else
     const double* __restrict fx = work.fx.data();
     const double* __restrict fy = work.fy.data();
+#endif
     const double* __restrict torque_i = work.torque_i.data();
     const double* __restrict torque_j = work.torque_j.data();
     const double* __restrict overlap = work.overlap.data();
@@ -501,7 +509,10 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t i = disk_i[k], j = disk_j[k];
         chunk_springs[touching[k]] = spring[k];
-#if defined(__SSE2__)
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+        const __m128d f = _mm_loadu_pd(force_xy + 2 * k);
+        _mm_storeu_pd(&force[i].x, _mm_add_pd(_mm_loadu_pd(&force[i].x), f));
+#elif defined(__SSE2__)
         // (F_x, F_y) as one 128-bit add to each disk: the same two additions, fewer µops.
         const __m128d f = _mm_unpacklo_pd(_mm_load_sd(fx + k), _mm_load_sd(fy + k));
         _mm_storeu_pd(&force[i].x, _mm_add_pd(_mm_loadu_pd(&force[i].x), f));
@@ -519,7 +530,11 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 #endif
             torque[j] += torque_j[k];
         } else {  // another block's disk, or a wall grain
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+            spill[n_spilled++] = {j, -_mm_cvtsd_f64(f), -_mm_cvtsd_f64(_mm_unpackhi_pd(f, f)), torque_j[k]};
+#else
             spill[n_spilled++] = {j, -fx[k], -fy[k], torque_j[k]};
+#endif
         }
         if (overlap[k] > max_overlap) {  // rows ascend: the first maximum has the least i
             max_overlap = overlap[k];
@@ -685,18 +700,19 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 void ContactChunk::size_for(std::size_t n) {
     for (auto* v : {&touching, &disk_i, &disk_j}) v->resize(n);
     chunk_spills.resize(n);
-    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring, &fx, &fy, &torque_i,
-                    &torque_j, &overlap})
+    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring, &torque_i, &torque_j, &overlap})
         v->resize(n);
-#if !defined(GRAINDRAG_AVX512_CONTACTS)
-    for (auto* v : {&dvx, &dvy}) v->resize(n);  // contact_kernel needs none
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+    force_xy.resize(2 * n);
+#else
+    for (auto* v : {&dvx, &dvy, &fx, &fy}) v->resize(n);  // contact_kernel needs none of them
 #endif
 }
 
 std::size_t ContactChunk::memory_bytes() const {
     return heap_bytes(touching) + heap_bytes(disk_i) + heap_bytes(disk_j) + heap_bytes(contact_dx) +
            heap_bytes(contact_dy) + heap_bytes(contact_dist2) + heap_bytes(spring) + heap_bytes(dvx) +
-           heap_bytes(dvy) + heap_bytes(fx) + heap_bytes(fy) + heap_bytes(torque_i) +
+           heap_bytes(dvy) + heap_bytes(fx) + heap_bytes(fy) + heap_bytes(force_xy) + heap_bytes(torque_i) +
            heap_bytes(torque_j) + heap_bytes(overlap) + heap_bytes(chunk_spills);
 }
 

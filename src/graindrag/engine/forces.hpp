@@ -49,7 +49,8 @@ struct alignas(64) ContactChunk {
     std::vector<double> contact_dx, contact_dy, contact_dist2;  ///< r_ij, |r_ij|²     [d]
     std::vector<double> spring;                 ///< ξ before, then after this step      [d]
     std::vector<double> dvx, dvy;               ///< v_i − v_j (portable build only)     [d/τ]
-    std::vector<double> fx, fy;                 ///< force on i                       [k_n d]
+    std::vector<double> fx, fy;                 ///< force on i (portable build)      [k_n d]
+    std::vector<double> force_xy;               ///< the same as (F_x, F_y) pairs (AVX-512)
     std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
     std::vector<double> overlap;                ///<                                     [d]
     std::vector<SpilledForce> chunk_spills;     ///< the chunk's, before they join the block's
