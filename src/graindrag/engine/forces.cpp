@@ -359,7 +359,6 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const __m512i xy_second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
     double* __restrict torque_i = work.torque_i.data();
     double* __restrict torque_j = work.torque_j.data();
-    double* __restrict overlap_out = work.overlap.data();
     const double* xy = &d.position[0].x;
     const double* v = &d.velocity[0].x;
     const double* __restrict omega = d.angular_velocity.data();
@@ -375,6 +374,11 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
     const bool slides_back = law.k_t > 0.0;  // else a sliding spring is 0 (contact_force)
     const Separation8 separation(box);
+    // The chunk's largest overlap and its first contact, per lane (a strict > keeps the first
+    // of equal values, as the scalar running max does; overlaps ≤ 0 never count).
+    __m512d best_overlap = zero;
+    __m512i best_contact = _mm512_set1_epi64(-1);
+    const __m512i lane = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
 
     for (std::size_t k = 0; k < m; k += 8) {
         const __mmask8 live = m - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (m - k)) - 1u);
@@ -455,8 +459,24 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
         _mm512_storeu_pd(force_xy + 2 * k + 8, _mm512_permutex2var_pd(f_x, xy_second, f_y));
         _mm512_storeu_pd(torque_i + k, _mm512_xor_pd(_mm512_mul_pd(a_i, tangential), sign));
         _mm512_storeu_pd(torque_j + k, _mm512_xor_pd(_mm512_mul_pd(a_j, tangential), sign));
-        _mm512_storeu_pd(overlap_out + k, overlap);
+        const __mmask8 larger = _mm512_mask_cmp_pd_mask(live, overlap, best_overlap, _CMP_GT_OQ);
+        best_overlap = _mm512_mask_mov_pd(best_overlap, larger, overlap);
+        best_contact = _mm512_mask_mov_epi64(
+            best_contact, larger, _mm512_add_epi64(lane, _mm512_set1_epi64(static_cast<long long>(k))));
     }
+    // The largest over the lanes, and of the lanes holding it the first contact (once per chunk).
+    alignas(64) double lane_overlap[8];
+    alignas(64) std::int64_t lane_contact[8];
+    _mm512_store_pd(lane_overlap, best_overlap);
+    _mm512_store_si512(lane_contact, best_contact);
+    work.max_overlap = 0.0;
+    work.max_overlap_contact = -1;
+    for (int l = 0; l < 8; ++l)
+        if (lane_overlap[l] > work.max_overlap ||
+            (lane_overlap[l] == work.max_overlap && lane_contact[l] >= 0 && lane_contact[l] < work.max_overlap_contact)) {
+            work.max_overlap = lane_overlap[l];
+            work.max_overlap_contact = lane_contact[l];
+        }
 }
 #endif
 
@@ -499,7 +519,9 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 #endif
     const double* __restrict torque_i = work.torque_i.data();
     const double* __restrict torque_j = work.torque_j.data();
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
     const double* __restrict overlap = work.overlap.data();
+#endif
     // Spills go to a chunk-sized buffer first: a push_back in the loop is a call, around which
     // GCC kept every pointer above on the stack and reloaded it per contact.
     SpilledForce* __restrict spill = work.chunk_spills.data();
@@ -536,11 +558,19 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
             spill[n_spilled++] = {j, -fx[k], -fy[k], torque_j[k]};
 #endif
         }
+#if !defined(GRAINDRAG_AVX512_CONTACTS)
         if (overlap[k] > max_overlap) {  // rows ascend: the first maximum has the least i
             max_overlap = overlap[k];
             max_overlap_disk = i;
         }
+#endif
     }
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+    if (work.max_overlap > max_overlap) {  // contact_kernel's chunk maximum, the same choice
+        max_overlap = work.max_overlap;
+        max_overlap_disk = disk_i[work.max_overlap_contact];
+    }
+#endif
     blk.spilled.insert(blk.spilled.end(), spill, spill + n_spilled);
     blk.max_overlap = max_overlap;
     blk.max_overlap_disk = max_overlap_disk;
@@ -700,12 +730,12 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 void ContactChunk::size_for(std::size_t n) {
     for (auto* v : {&touching, &disk_i, &disk_j}) v->resize(n);
     chunk_spills.resize(n);
-    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring, &torque_i, &torque_j, &overlap})
+    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring, &torque_i, &torque_j})
         v->resize(n);
 #if defined(GRAINDRAG_AVX512_CONTACTS)
     force_xy.resize(2 * n);
 #else
-    for (auto* v : {&dvx, &dvy, &fx, &fy}) v->resize(n);  // contact_kernel needs none of them
+    for (auto* v : {&dvx, &dvy, &fx, &fy, &overlap}) v->resize(n);  // contact_kernel needs none
 #endif
 }
 

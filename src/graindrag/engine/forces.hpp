@@ -52,7 +52,9 @@ struct alignas(64) ContactChunk {
     std::vector<double> fx, fy;                 ///< force on i (portable build)      [k_n d]
     std::vector<double> force_xy;               ///< the same as (F_x, F_y) pairs (AVX-512)
     std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
-    std::vector<double> overlap;                ///<                                     [d]
+    std::vector<double> overlap;                ///< (portable build)                   [d]
+    double max_overlap = 0.0;                   ///< the chunk's largest (AVX-512 kernel)   [d]
+    std::int64_t max_overlap_contact = -1;      ///< its first contact k, or −1
     std::vector<SpilledForce> chunk_spills;     ///< the chunk's, before they join the block's
     /// Every array at least `n` long (no allocation once sized).
     void size_for(std::size_t n);
