@@ -2,6 +2,8 @@
 // Newton's third law, torque balance and the instability torque for every contact type.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../../support/two_body.hpp"
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/forces.hpp"
@@ -215,6 +217,28 @@ TEST(Forces, BothScreeningPathsGiveTheSameResult) {
         EXPECT_EQ(stats[0].n_contacts, stats[1].n_contacts);
         EXPECT_EQ(stats[0].max_overlap, stats[1].max_overlap);
         EXPECT_EQ(stats[0].max_overlap_disk, stats[1].max_overlap_disk);
+        // Both equal the largest overlap over the touching pairs, the first in (i, j) order
+        // (the least disk i), computed here pair by pair with the screening's arithmetic.
+        {
+            NeighborList list;
+            list.build(start.box, start.disks, start.intruder, 0.3);
+            double largest = 0.0;
+            std::int64_t at = -1;
+            for (const Pair& pr : list.pairs) {
+                const Vec2 r = start.box.minimum_image_wrapped(start.disks.position[pr.i], start.disks.position[pr.j]);
+                const double d2 = std::fma(r.x, r.x, r.y * r.y);
+                const double reach = start.disks.radius[pr.i] + start.disks.radius[pr.j];
+                if (!(d2 < reach * reach)) continue;
+                const double overlap = reach - std::sqrt(d2);
+                if (overlap > largest) {
+                    largest = overlap;
+                    at = pr.i;
+                }
+            }
+            ASSERT_GT(largest, 0.0);
+            EXPECT_EQ(stats[0].max_overlap, largest);
+            EXPECT_EQ(stats[0].max_overlap_disk, at);
+        }
         for (std::size_t i = 0; i < start.disks.size(); ++i) {
             ASSERT_EQ(after[0].disks.force[i], after[1].disks.force[i]) << "disk " << i;
             ASSERT_EQ(after[0].disks.torque[i], after[1].disks.torque[i]) << "disk " << i;
