@@ -203,6 +203,37 @@ TEST(Determinism, BlowUpStopsAtTheSameStepAndStateOnAnyThreadCount) {
     }
 }
 
+// The time loop tracks a bound on the displacement (dt max|v| per step) instead of reading the
+// rebuild reference in every kick-drift, and takes the exact displacement only when the bound
+// comes near the skin: the list must be rebuilt at exactly the steps of the exact criterion.
+// The reference is the rare path (an external load of zero), which takes the exact displacement
+// every step.
+TEST(Determinism, DisplacementBoundRebuildsAtTheExactCriterionsSteps) {
+    SystemParams sys{.n_grains = 3000};
+    State start = build_packed_state(sys, IntruderParams{.angle = 0.3, .drag_force = 0.2},
+                                     PackingParams{.seed = 6, .velocity_spread = 0.03});
+    support::dilate(start, 1.02);  // room to move: several rebuilds in the run
+    State exact_start = start;
+    exact_start.disks.external_force.assign(exact_start.disks.size(), Vec2{});
+    exact_start.disks.external_torque.assign(exact_start.disks.size(), 0.0);
+    const int saved = omp_get_max_threads();
+    for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        Simulation bounded(model(), start), exact(model(), exact_start);
+        for (int chunk = 0; chunk < 12; ++chunk) {
+            bounded.run(50);
+            exact.run(50);
+            ASSERT_EQ(bounded.neighbor_list().rebuild_count, exact.neighbor_list().rebuild_count)
+                << threads << " threads, after step " << bounded.state().step;
+            ASSERT_FALSE(bounded.neighbor_list().stale(bounded.state().box, bounded.state().disks,
+                                                       bounded.state().intruder));
+        }
+        EXPECT_GT(bounded.neighbor_list().rebuild_count, 3u);
+        expect_identical(bounded.state(), exact.state());
+    }
+    omp_set_num_threads(saved);
+}
+
 // The same in a sparse, stirred bed, where the blocks take the sparse screening (fewer than 30%
 // of the pairs touch) and clear the springs of their opened contacts from their own lists.
 TEST(Determinism, SparseScreeningIsThreadCountIndependent) {

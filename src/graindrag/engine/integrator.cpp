@@ -67,7 +67,7 @@ namespace {
 /// `Kicks` = 2 applies the closing half kick of the previous step first (the same forces).
 /// `Friction` = false when μ_b g = 0: the friction update is then the identity and its square
 /// root and division per kick are skipped (results unchanged).
-template <int Kicks, bool Friction>
+template <int Kicks, bool Friction, bool Speed = false>
 double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry::Box box,
                         double h, double mu_b_g, double dt, Vec2* __restrict position,
                         Vec2* __restrict velocity, double* __restrict angle,
@@ -97,7 +97,10 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
         position[i].x = r.x;
         position[i].y = r.y;
         angle[i] += dt * w;
-        max_d2_bits = std::max(max_d2_bits, std::bit_cast<std::int64_t>(norm2(box.minimum_image_wrapped(r, reference[i]))));
+        if constexpr (Speed)
+            max_d2_bits = std::max(max_d2_bits, std::bit_cast<std::int64_t>(norm2(v)));
+        else
+            max_d2_bits = std::max(max_d2_bits, std::bit_cast<std::int64_t>(norm2(box.minimum_image_wrapped(r, reference[i]))));
     }
     return std::bit_cast<double>(max_d2_bits);
 }
@@ -111,7 +114,7 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
 /// scalar loop's operations in its order (multiplies and adds, never fused: this file is built
 /// with -ffp-contract=off), so the result is the scalar one bit for bit, which the tail relies
 /// on. Returns the bit pattern of max |Δr|²; writes F = 0 and T = 0 behind itself.
-template <int Kicks, bool Friction>
+template <int Kicks, bool Friction, bool Speed = false>
 std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry::Box box,
                                double h, double mu_b_g, double dt, double* __restrict position,
                                double* __restrict velocity, double* __restrict angle,
@@ -202,8 +205,13 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
             d = _mm512_mask_add_pd(d, _mm512_cmp_pd_mask(d, minus_half, _CMP_LT_OQ), d, length);
             return _mm512_castpd_si512(pair_sum(_mm512_mul_pd(d, d)));
         };
-        max_bits = _mm512_max_epi64(max_bits, displacement2(r_lo, reference + 2 * i));
-        max_bits = _mm512_max_epi64(max_bits, displacement2(r_hi, reference + 2 * i + 8));
+        if constexpr (Speed) {  // |v|², for the time loop's bound on the displacement
+            max_bits = _mm512_max_epi64(max_bits, _mm512_castpd_si512(pair_sum(_mm512_mul_pd(v_lo, v_lo))));
+            max_bits = _mm512_max_epi64(max_bits, _mm512_castpd_si512(pair_sum(_mm512_mul_pd(v_hi, v_hi))));
+        } else {
+            max_bits = _mm512_max_epi64(max_bits, displacement2(r_lo, reference + 2 * i));
+            max_bits = _mm512_max_epi64(max_bits, displacement2(r_hi, reference + 2 * i + 8));
+        }
     }
     done = i;
     return _mm512_reduce_max_epi64(max_bits);
@@ -226,9 +234,13 @@ double kick_drift_disks_of_thread(const geometry::Box& box, Disks& disks, double
                                  mu_b_g, dt, reference, closing_kick_first);
 }
 
-double kick_drift_disk_range(const geometry::Box& box, Disks& disks, std::size_t first,
-                             std::size_t last, double h, double mu_b_g, double dt,
-                             const std::vector<Vec2>& reference, bool closing_kick_first) {
+namespace {
+
+/// kick_drift_disk_range and kick_drift_disk_range_speed: the same pass, returning max |Δr|²
+/// from the reference (Speed = false) or max |v|² after the kicks (Speed = true, no reference).
+template <bool Speed>
+double kick_drift_rows(const geometry::Box& box, Disks& disks, std::size_t first, std::size_t last,
+                       double h, double mu_b_g, double dt, const Vec2* reference, bool closing_kick_first) {
     std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(std::min(first, disks.n_mobile));
     std::ptrdiff_t end = static_cast<std::ptrdiff_t>(std::min(last, disks.n_mobile));
     if (end <= begin) return 0.0;
@@ -237,25 +249,51 @@ double kick_drift_disk_range(const geometry::Box& box, Disks& disks, std::size_t
 #if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)
     {
         const auto vector_range =
-            closing_kick_first ? (friction ? kick_drift_avx512<2, true> : kick_drift_avx512<2, false>)
-                               : (friction ? kick_drift_avx512<1, true> : kick_drift_avx512<1, false>);
+            closing_kick_first
+                ? (friction ? kick_drift_avx512<2, true, Speed> : kick_drift_avx512<2, false, Speed>)
+                : (friction ? kick_drift_avx512<1, true, Speed> : kick_drift_avx512<1, false, Speed>);
         std::ptrdiff_t done = begin;
         max_bits = vector_range(begin, end, box, h, mu_b_g, dt, &disks.position.data()->x,
                                 &disks.velocity.data()->x, disks.angle.data(),
                                 disks.angular_velocity.data(), disks.image_x.data(),
                                 &disks.force.data()->x, disks.torque.data(), disks.inv_mass.data(),
-                                disks.inv_inertia.data(), &reference.data()->x, done);
+                                disks.inv_inertia.data(), reference ? &reference->x : nullptr, done);
         begin = done;  // the scalar loop below takes the remaining < 8 disks
     }
 #endif
-    const auto range = closing_kick_first ? (friction ? kick_drift_range<2, true> : kick_drift_range<2, false>)
-                                          : (friction ? kick_drift_range<1, true> : kick_drift_range<1, false>);
+    const auto range = closing_kick_first
+                           ? (friction ? kick_drift_range<2, true, Speed> : kick_drift_range<2, false, Speed>)
+                           : (friction ? kick_drift_range<1, true, Speed> : kick_drift_range<1, false, Speed>);
     const double tail = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
                               disks.velocity.data(), disks.angle.data(),
                               disks.angular_velocity.data(), disks.image_x.data(),
                               disks.force.data(), disks.torque.data(), disks.inv_mass.data(),
-                              disks.inv_inertia.data(), reference.data());
+                              disks.inv_inertia.data(), reference);
     return std::bit_cast<double>(std::max(max_bits, std::bit_cast<std::int64_t>(tail)));
+}
+
+}  // namespace
+
+double kick_drift_disk_range(const geometry::Box& box, Disks& disks, std::size_t first,
+                             std::size_t last, double h, double mu_b_g, double dt,
+                             const std::vector<Vec2>& reference, bool closing_kick_first) {
+    return kick_drift_rows<false>(box, disks, first, last, h, mu_b_g, dt, reference.data(), closing_kick_first);
+}
+
+double kick_drift_disk_range_speed(const geometry::Box& box, Disks& disks, std::size_t first,
+                                   std::size_t last, double h, double mu_b_g, double dt,
+                                   bool closing_kick_first) {
+    return kick_drift_rows<true>(box, disks, first, last, h, mu_b_g, dt, nullptr, closing_kick_first);
+}
+
+double max_displacement2(const geometry::Box& box, const Disks& disks,
+                         const std::vector<Vec2>& reference, std::size_t first, std::size_t last) {
+    // The kick-drift's own |Δr|² (kick_drift_range; the AVX-512 kernel rounds the same).
+    std::int64_t max_bits = 0;
+    for (std::size_t i = first; i < std::min(last, disks.n_mobile); ++i)
+        max_bits = std::max(max_bits, std::bit_cast<std::int64_t>(
+                                          norm2(box.minimum_image_wrapped(disks.position[i], reference[i]))));
+    return std::bit_cast<double>(max_bits);
 }
 
 double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double mu_b_g,

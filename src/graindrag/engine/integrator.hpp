@@ -40,6 +40,17 @@ double kick_drift_disks_of_thread(const geometry::Box& box, Disks& disks, double
 double kick_drift_disk_range(const geometry::Box& box, Disks& disks, std::size_t first,
                              std::size_t last, double h, double mu_b_g, double dt,
                              const std::vector<Vec2>& reference, bool closing_kick_first);
+/// The same pass returning max |v|² over the disks after the kicks instead of the
+/// displacement (no reference read): the time loop's bound on the displacement grows by
+/// dt·max|v| per step (Simulation::run), and the exact displacement (max_displacement2) is
+/// needed only when that bound comes near the skin.
+double kick_drift_disk_range_speed(const geometry::Box& box, Disks& disks, std::size_t first,
+                                   std::size_t last, double h, double mu_b_g, double dt,
+                                   bool closing_kick_first);
+/// max over the disks [first, last) of |r − reference|² under the minimum image, rounded as the
+/// kick-drift rounds it.
+double max_displacement2(const geometry::Box& box, const Disks& disks,
+                         const std::vector<Vec2>& reference, std::size_t first, std::size_t last);
 /// False on the rare paths (external loads, no rebuild reference), which kick_drift_disks
 /// handles with separate passes.
 bool kick_drift_has_team_path(const Disks& disks, const std::vector<Vec2>& reference);

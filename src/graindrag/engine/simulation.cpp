@@ -20,7 +20,7 @@ Simulation::Simulation(const EngineParams& params, State state)
     state_.disks.shrink_to_fit();
     if (!(params_.dt > 0.0) || !std::isfinite(params_.dt))
         throw ConfigError(fmt::format("time.dt = {}: must be > 0", params_.dt));
-    list_.build(state_.box, state_.disks, state_.intruder, params_.skin);
+    rebuild_list();
     list_.set_springs(state_.springs);
     state_.springs.clear();  // the list owns the live history from here on
     if (!state_.forces_valid) {
@@ -77,8 +77,8 @@ void Simulation::run(std::uint64_t n_steps) {
         if (!team_path) {  // rare paths
             const double max_displacement2 =
                 kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions(), fused);
-            if (list_.stale(max_displacement2, d, state_.intruder))
-                list_.build(state_.box, d, state_.intruder, params_.skin);
+            displacement_bound_ = std::sqrt(max_displacement2);  // exact on this path
+            if (list_.stale(max_displacement2, d, state_.intruder)) rebuild_list();
             // kick_drift_disks left the mobile forces at zero. Throws with the state at the
             // end of this step's force evaluation.
             evaluate_forces(/*mobile_forces_cleared=*/true);
@@ -90,12 +90,20 @@ void Simulation::run(std::uint64_t n_steps) {
         prepare_forces(d, list_, scratch_);
         clear_fixed_forces(d);
         scratch_.first_block.clear();
-        const double max_displacement2 = kick_drift_disk_range(
-            state_.box, d, 0, d.n_mobile, h, mu_b_g, dt, list_.reference_positions(), fused);
-        if (list_.stale(max_displacement2, d, state_.intruder)) {
-            list_.build(state_.box, d, state_.intruder, params_.skin);
+        const double max_speed2 =
+            kick_drift_disk_range_speed(state_.box, d, 0, d.n_mobile, h, mu_b_g, dt, fused);
+        double bound = grown_displacement_bound(displacement_bound_, max_speed2);
+        bool stale = list_.stale(bound * bound, d, state_.intruder);
+        if (stale) {  // near the skin: the exact displacement decides, as without the bound
+            const double exact2 = max_displacement2(state_.box, d, list_.reference_positions(), 0, d.n_mobile);
+            stale = list_.stale(exact2, d, state_.intruder);
+            bound = std::sqrt(exact2);
+        }
+        if (stale) {
+            rebuild_list();
             evaluate_forces(/*mobile_forces_cleared=*/true);  // throws as above
         } else {
+            displacement_bound_ = bound;
             run_in_team(0, [&] { disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_); });
             stats_ = finish_forces(d, state_.intruder, list_, scratch_);
             check_force_stats();
@@ -142,6 +150,9 @@ std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_fir
                                               : static_cast<std::uint32_t>(d.n_mobile * tid / n_threads);
         const std::uint32_t last = own_split ? force_block_first_row(d.n_mobile, n_blocks, split[tid + 1])
                                              : static_cast<std::uint32_t>(d.n_mobile * (tid + 1) / n_threads);
+        // The displacement bound, one copy per thread: every thread updates it from the same
+        // numbers in the same way, so that all take the same branches.
+        double bound = displacement_bound_;
         for (std::uint64_t s = 0; s < max_steps; ++s) {
             const bool fused = s > 0 || fused_first;
             if (s > 0) finish_forces_of_rows(d, state_.intruder, list_, scratch_, first, last);
@@ -156,17 +167,27 @@ std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_fir
                 state_.time += dt;
             }
             const std::uint64_t start = team_ticks();
-            thread_max[tid].value = kick_drift_disk_range(state_.box, d, first, last, h, mu_b_g, dt,
-                                                          list_.reference_positions(), fused);
+            thread_max[tid].value = kick_drift_disk_range_speed(state_.box, d, first, last, h, mu_b_g, dt, fused);
             thread_max[tid].kick_drift_ticks[s & 1] = team_ticks() - start;
 #ifdef GRAINDRAG_OPENMP
 #pragma omp barrier
 #endif
             // Every thread takes the same max (order-free) and so the same branches below.
-            double max_displacement2 = 0.0;
-            for (std::size_t t = 0; t < n_threads; ++t)
-                max_displacement2 = std::max(max_displacement2, thread_max[t].value);
-            if (list_.stale(max_displacement2, d, state_.intruder)) {
+            double max_speed2 = 0.0;
+            for (std::size_t t = 0; t < n_threads; ++t) max_speed2 = std::max(max_speed2, thread_max[t].value);
+            double grown = grown_displacement_bound(bound, max_speed2);
+            bool stale_now = list_.stale(grown * grown, d, state_.intruder);
+            if (stale_now) {  // near the skin: the exact displacement decides (one more barrier)
+                thread_max[tid].exact = max_displacement2(state_.box, d, list_.reference_positions(), first, last);
+#ifdef GRAINDRAG_OPENMP
+#pragma omp barrier
+#endif
+                double exact2 = 0.0;
+                for (std::size_t t = 0; t < n_threads; ++t) exact2 = std::max(exact2, thread_max[t].exact);
+                stale_now = list_.stale(exact2, d, state_.intruder);
+                grown = std::sqrt(exact2);
+            }
+            if (stale_now) {
 #ifdef GRAINDRAG_OPENMP
 #pragma omp master
 #endif
@@ -176,6 +197,7 @@ std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_fir
                 }
                 break;
             }
+            bound = grown;
             disk_forces_of_team(params_, state_.box, d, state_.intruder, list_, scratch_);
 #ifdef GRAINDRAG_OPENMP
 #pragma omp barrier
@@ -193,15 +215,33 @@ std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_fir
             }
             if (blow_up) break;
         }
+#ifdef GRAINDRAG_OPENMP
+#pragma omp master
+#endif
+        displacement_bound_ = bound;  // (a stale step rebuilds below, which resets it)
     }
     if (stale) {
-        list_.build(state_.box, d, state_.intruder, params_.skin);
+        rebuild_list();
         evaluate_forces(/*mobile_forces_cleared=*/true);  // throws with the state of this step
     } else {
         stats_ = finish_forces(d, state_.intruder, list_, scratch_);
         check_force_stats();
     }
     return done;
+}
+
+void Simulation::rebuild_list() {
+    list_.build(state_.box, state_.disks, state_.intruder, params_.skin);
+    displacement_bound_ = 0.0;  // the reference positions are the current ones
+}
+
+double Simulation::grown_displacement_bound(double bound, double max_speed2) const {
+    // |r_i − r_i,build| grows by at most |r_i(t + dt) − r_i(t)| = dt |v_i| per step (triangle
+    // inequality on the torus), so bound + dt max|v| bounds the max displacement; the factor
+    // and the constant cover the rounding of the drift and of the exact check it replaces
+    // (relative 10⁻¹⁶, absolute 10⁻¹⁶ box lengths per step).
+    return bound + params_.dt * std::sqrt(max_speed2) * (1.0 + 1e-12) +
+           1e-12 * (state_.box.length_x + state_.box.length_y);
 }
 
 void Simulation::record_team_loads(std::size_t n_team, std::size_t parity) {

@@ -58,6 +58,10 @@ public:
 private:
     /// Steps [0, max_steps) of run() on a team of threads; returns how many it completed.
     std::uint64_t run_team_steps(std::uint64_t max_steps, bool fused_first);
+    /// Build the neighbour list at the current positions (and reset the displacement bound).
+    void rebuild_list();
+    /// displacement_bound_ after one more step whose fastest disk had |v|² = max_speed2.
+    [[nodiscard]] double grown_displacement_bound(double bound, double max_speed2) const;
     /// Hand the step's measured block and kick-drift times (slot `parity`) to balance_.
     void record_team_loads(std::size_t n_team, std::size_t parity);
     void evaluate_forces(bool mobile_forces_cleared = false);
@@ -70,12 +74,17 @@ private:
     ForceStats stats_;
     /// One thread's max |Δr|² of the step, on a cache line of its own.
     struct alignas(64) ThreadMax {
-        double value = 0.0;
+        double value = 0.0;  ///< max |v|² of the thread's disks after the kicks
+        double exact = 0.0;  ///< their max |Δr|², when the bound came near the skin
         /// The thread's kick-drift time, by step parity (the master reads one step's while the
         /// thread already times the next).
         std::uint64_t kick_drift_ticks[2] = {0, 0};
     };
     std::vector<ThreadMax> thread_max_;
+    /// An upper bound on the largest displacement since the list was built: the exact value
+    /// (|r − r_build|, which the kick-drift no longer reads) is taken only when this bound would
+    /// make the list stale, so the list is rebuilt at exactly the same steps.
+    double displacement_bound_ = 0.0;
     TeamBalance balance_;
     std::vector<BlockLoad> block_loads_;
     std::vector<double> kick_drift_ticks_;
