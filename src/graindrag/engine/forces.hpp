@@ -132,9 +132,9 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
 ///  - prepare_forces (serial): checks the list, sizes the blocks;
 ///  - the forces of the fixed grains cleared (clear_fixed_forces) and those of the mobile disks
 ///    too (kick_drift_disks leaves them so);
-///  - disk_forces_of_team, called by every thread of the team (an orphaned `omp for` over the
-///    blocks, then the disk–intruder contacts on the first thread done; outside a parallel
-///    region one thread does it all); the team must synchronise after it;
+///  - disk_forces_of_team, called by every thread of the team (each thread its run of blocks,
+///    scratch.first_block or an even cut, then the disk–intruder contacts on the first thread
+///    done; outside a parallel region one thread does it all); the team must synchronise after it;
 ///  - finish_forces (serial): the spills, the intruder's forces on the disks, the statistics.
 /// The result is compute_forces's, bit for bit.
 void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& scratch);

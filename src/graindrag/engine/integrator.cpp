@@ -288,7 +288,9 @@ double kick_drift_disk_range_speed(const geometry::Box& box, Disks& disks, std::
 
 double max_displacement2(const geometry::Box& box, const Disks& disks,
                          const std::vector<Vec2>& reference, std::size_t first, std::size_t last) {
-    // The kick-drift's own |Δr|² (kick_drift_range; the AVX-512 kernel rounds the same).
+    // The kick-drift's own |Δr|² (kick_drift_range; the AVX-512 kernel rounds the same). Not
+    // NeighborList::stale(box, …), which takes the same max in a file where the compiler may
+    // fuse x² + y²: the time loop's exact check must round as the kick-drift did before it.
     std::int64_t max_bits = 0;
     for (std::size_t i = first; i < std::min(last, disks.n_mobile); ++i)
         max_bits = std::max(max_bits, std::bit_cast<std::int64_t>(
