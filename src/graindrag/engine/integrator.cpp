@@ -125,6 +125,11 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
                                const double* __restrict reference, std::ptrdiff_t& done) {
     const __m512d vh = _mm512_set1_pd(h), vdt = _mm512_set1_pd(dt), zero = _mm512_setzero_pd();
     const __m512d dv = _mm512_set1_pd(mu_b_g * h), one = _mm512_set1_pd(1.0);
+    // |v|² below this ⇒ |v| ≤ μ_b g h, so the grain sticks (keep = 0), the square root and the
+    // division unneeded: (μ_b g h)² rounded, less 2⁻⁵⁰ of it, lies below the exact square, and
+    // the correctly rounded sqrt of a smaller number cannot exceed the double μ_b g h.
+    const __m512d sticks_below =
+        _mm512_set1_pd((mu_b_g * h) * (mu_b_g * h) * (1.0 - 0x1p-50));
     // Per lane (x, y, x, y, ...): the box length and half length of that component. A wall
     // direction gets an infinite half length, so that nothing wraps there.
     const double inf = std::numeric_limits<double>::infinity();
@@ -136,6 +141,7 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     const __m512d minus_half = _mm512_sub_pd(zero, half);
     const __m512i lo_of = _mm512_setr_epi64(0, 0, 1, 1, 2, 2, 3, 3);
     const __m512i hi_of = _mm512_setr_epi64(4, 4, 5, 5, 6, 6, 7, 7);
+    const __m512i even_lanes = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);  // disk k's x lane
     // Sum of a disk's two lanes in both of them: x*x + y*y for the x lane, y*y + x*x (equal).
     const auto pair_sum = [](__m512d a) { return _mm512_add_pd(a, _mm512_permute_pd(a, 0x55)); };
     __m512i max_bits = _mm512_setzero_si512();
@@ -154,15 +160,21 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
         for (int kick = 0; kick < Kicks; ++kick) {
             v_lo = _mm512_add_pd(v_lo, _mm512_mul_pd(hm_lo, f_lo));
             v_hi = _mm512_add_pd(v_hi, _mm512_mul_pd(hm_hi, f_hi));
-            if constexpr (Friction) {  // contact::apply_basal_friction, lane by lane
-                const auto friction = [&](__m512d v) {
-                    const __m512d speed = _mm512_sqrt_pd(pair_sum(_mm512_mul_pd(v, v)));
-                    const __m512d keep = _mm512_maskz_sub_pd(_mm512_cmp_pd_mask(speed, dv, _CMP_GT_OQ),
-                                                             one, _mm512_div_pd(dv, speed));
-                    return _mm512_mul_pd(keep, v);
-                };
-                v_lo = friction(v_lo);
-                v_hi = friction(v_hi);
+            if constexpr (Friction) {  // contact::apply_basal_friction for the eight disks
+                // |v|² of disks 0–3 and 4–7 gathered into one vector (the x lanes of both), so
+                // that the square root and the division, the slowest instructions of the pass,
+                // run once per eight disks rather than on both lanes of each disk.
+                const __m512d speed2 = _mm512_permutex2var_pd(
+                    pair_sum(_mm512_mul_pd(v_lo, v_lo)), even_lanes, pair_sum(_mm512_mul_pd(v_hi, v_hi)));
+                // Eight grains that all stick (most of a bed at rest) skip both: keep = 0.
+                __m512d keep = zero;
+                if (_mm512_cmp_pd_mask(speed2, sticks_below, _CMP_LT_OQ) != 0xff) {
+                    const __m512d speed = _mm512_sqrt_pd(speed2);
+                    keep = _mm512_maskz_sub_pd(_mm512_cmp_pd_mask(speed, dv, _CMP_GT_OQ), one,
+                                               _mm512_div_pd(dv, speed));
+                }
+                v_lo = _mm512_mul_pd(_mm512_permutexvar_pd(lo_of, keep), v_lo);
+                v_hi = _mm512_mul_pd(_mm512_permutexvar_pd(hi_of, keep), v_hi);
             }
             w = _mm512_add_pd(w, hi_torque);
         }

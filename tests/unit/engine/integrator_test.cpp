@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 #include "graindrag/core/rng.hpp"
@@ -23,10 +24,13 @@ Disks random_disks(std::size_t n, const geometry::Box& box, std::uint64_t seed) 
         Vec2 r{rng.uniform(-hx, hx), rng.uniform(-hy, hy)};
         if (i % 5 == 0) r.x = (i % 10 == 0 ? hx : -hx) - (i % 10 == 0 ? 1e-3 : -1e-3);
         if (i % 7 == 0) r.y = (i % 14 == 0 ? hy : -hy) - (i % 14 == 0 ? 1e-3 : -1e-3);
-        const double speed = i % 3 == 0 ? 1e-4 : 0.5;  // the first below μ_b g h
+        // Below μ_b g h: every third grain, and whole runs of eight (the vector kernel skips
+        // the friction's square root for eight grains that all stick).
+        const bool slow = i % 3 == 0 || (i / 8) % 4 == 1;
+        const double speed = slow ? 1e-4 : 0.5;
         d.add(r, rng.uniform() < 0.5 ? 1.0 : 1.4, false,
               {rng.uniform(-speed, speed), rng.uniform(-speed, speed)}, rng.uniform(-0.2, 0.2));
-        const double load = i % 3 == 0 ? 1e-4 : 0.3;
+        const double load = slow ? 1e-4 : 0.3;
         d.force[i] = {rng.uniform(-load, load), rng.uniform(-load, load)};
         d.torque[i] = rng.uniform(-0.1, 0.1);
     }
@@ -83,4 +87,45 @@ TEST(KickDrift, FusedEqualsSeparateKicksAndDrift) {
     }
     EXPECT_GT(wraps, 20);    // the seams were crossed, both ways
     EXPECT_GT(stopped, 20);  // basal friction stopped the slow grains
+}
+
+// Grains whose trial speed lies at the stick threshold μ_b g h, one ulp either side, or
+// where the kernel's shortcut (|v|² below (μ_b g h)² less 2⁻⁵⁰) stops applying: the fused
+// vector kernel keeps, stops or slows each exactly as apply_basal_friction does.
+TEST(KickDrift, FrictionAtTheStickThresholdMatchesTheScalarRule) {
+    const double dt = 0.05, h = 0.5 * dt, mu_b_g = 0.05, dv = mu_b_g * h;
+    const geometry::Box box{30.0, 20.0, true};
+    const double shortcut = std::sqrt(dv * dv * (1.0 - 0x1p-50));
+    const double speeds[] = {0.0,
+                             1e-300,
+                             0.5 * dv,
+                             std::nextafter(shortcut, 0.0),
+                             shortcut,
+                             std::nextafter(shortcut, 1.0),
+                             std::nextafter(dv, 0.0),
+                             dv,
+                             std::nextafter(dv, 1.0),
+                             2.0 * dv};
+    int moving = 0;
+    for (const double s : speeds) {
+        for (const bool closing_kick : {false, true}) {
+            // Eight grains in a row at this speed (one vector), at angles of 0, 45°, ... so
+            // that |v|² also rounds through both components; then eight at rest.
+            Disks fused;
+            for (int k = 0; k < 16; ++k) {
+                const double a = 0.25 * 3.141592653589793 * k;
+                const Vec2 v = k < 8 ? Vec2{s * std::cos(a), s * std::sin(a)} : Vec2{};
+                fused.add({0.5 * k, 0.0}, 1.0, false, v, 0.0);
+            }
+            Disks separate = fused;
+            const std::vector<Vec2> reference = fused.position;
+            kick_drift_disks(box, fused, h, mu_b_g, dt, reference, closing_kick);
+            if (closing_kick) kick_disks(separate, h, mu_b_g);
+            kick_disks(separate, h, mu_b_g);
+            drift_disks(box, separate, dt, reference);
+            expect_same_disks(fused, separate);
+            for (int k = 0; k < 8; ++k) moving += fused.velocity[k] != Vec2{};
+        }
+    }
+    EXPECT_GT(moving, 8);  // the fastest grains kept moving
 }
