@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,13 @@ std::string slurp(const fs::path& p) {
 }
 
 const std::string small = "--set system.n_grains=300 --set output.progress=none ";
+
+/// The number after "key": in a manifest (NaN if absent).
+double manifest_number(const std::string& manifest, const std::string& key) {
+    const auto at = manifest.find("\"" + key + "\":");
+    if (at == std::string::npos) return std::nan("");
+    return std::stod(manifest.substr(at + key.size() + 3));
+}
 }  // namespace
 
 struct BadInput {
@@ -123,7 +131,14 @@ TEST(Cli, SmallRunDragsTheIntruderForward) {
     for (int c = 0; c < 3; ++c) std::getline(row, cell, ',');
     EXPECT_GT(std::stod(cell), 0.5) << "intruder x after 4000 steps";
     EXPECT_LT(max_overlap, 0.1);
-    EXPECT_NE(slurp(out / "manifest.json").find("\"status\": \"finished\""), std::string::npos);
+    const std::string manifest = slurp(out / "manifest.json");
+    EXPECT_NE(manifest.find("\"status\": \"finished\""), std::string::npos);
+    // The rates are of the time loop alone; the final outputs count in wall_time_s only.
+    const double loop = manifest_number(manifest, "loop_time_s"), wall = manifest_number(manifest, "wall_time_s");
+    EXPECT_GT(loop, 0.0);
+    EXPECT_LE(loop, wall);
+    EXPECT_NEAR(manifest_number(manifest, "particle_steps_per_s") * loop, 4000.0 * 300.0, 1e-6 * 4000.0 * 300.0);
+    EXPECT_NEAR(manifest_number(manifest, "steps_per_s") * loop, 4000.0, 1e-6 * 4000.0);
 }
 
 // 2T straight vs T then --resume to 2T through the command line: identical final states.

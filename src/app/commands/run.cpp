@@ -90,15 +90,20 @@ struct RunRecord {
     double x_start = 0.0, t_start = 0.0;
 };
 
+/// `loop`: seconds in the time loop (the steps and the outputs due during them, as LAMMPS's
+/// "Loop time"); `wall`: that plus the final outputs (checkpoint, last frame, final.data; 2 s
+/// at N = 10⁶, 20 ms at 10⁴, which once made a 400-step run of 10⁶ grains look 25% slower).
+/// The rates are of the loop. Both times add up over resumed runs.
 void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simulation& sim, std::uint64_t steps_done,
-                     double wall, const std::string& status) {
+                     double loop, double wall, const std::string& status) {
     rec.manifest["status"] = status;
     rec.manifest["finished"] = now_iso();
     rec.manifest["step"] = sim.state().step;
     rec.manifest["wall_time_s"] = rec.manifest.value("wall_time_s", 0.0) + wall;
-    rec.manifest["steps_per_s"] = wall > 0 ? static_cast<double>(steps_done) / wall : 0.0;
+    rec.manifest["loop_time_s"] = rec.manifest.value("loop_time_s", 0.0) + loop;
+    rec.manifest["steps_per_s"] = loop > 0 ? static_cast<double>(steps_done) / loop : 0.0;
     rec.manifest["particle_steps_per_s"] =
-        wall > 0 ? static_cast<double>(steps_done) * static_cast<double>(sim.state().disks.n_mobile) / wall : 0.0;
+        loop > 0 ? static_cast<double>(steps_done) * static_cast<double>(sim.state().disks.n_mobile) / loop : 0.0;
     const auto n_disks = static_cast<double>(std::max<std::size_t>(sim.state().disks.size(), 1));
     rec.manifest["memory_bytes_per_grain"] = static_cast<double>(sim.memory_bytes()) / n_disks;
     rec.manifest["contacts_per_grain"] =
@@ -199,11 +204,12 @@ int run_command(const RunOptions& opt) {
     try {
         while (sim.state().step < cfg.steps) {
             if (stop_requested) {
+                const double loop = wall();
                 sim.check_finite();
                 io::write_checkpoint(dir.checkpoint().string(), sim.checkpoint_state());
                 series.flush();
                 progress.finish(sim.state().step);
-                finish_manifest(rec, dir, sim, sim.state().step - first, wall(), "interrupted");
+                finish_manifest(rec, dir, sim, sim.state().step - first, loop, wall(), "interrupted");
                 fmt::print(stderr, "graindrag: interrupted at step {}; checkpoint written, continue with "
                                    "`graindrag run --resume {}`\n", sim.state().step, dir.root.string());
                 return 130;
@@ -234,12 +240,14 @@ int run_command(const RunOptions& opt) {
             progress.update(s);
         }
     } catch (const SimulationError& e) {
+        const double loop = wall();
         series.flush();
         write_snapshot(dir, cfg, sim.state(), "crash");
         rec.manifest["error"] = e.what();
-        finish_manifest(rec, dir, sim, sim.state().step - first, wall(), "failed");
+        finish_manifest(rec, dir, sim, sim.state().step - first, loop, wall(), "failed");
         throw;
     }
+    const double loop = wall();
     sim.check_finite();
     progress.finish(sim.state().step);
     series.flush();
@@ -247,7 +255,7 @@ int run_command(const RunOptions& opt) {
     if (out.snapshot_every == 0 || sim.state().step % out.snapshot_every != 0)
         write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
     io::write_lammps_data(dir.final_data().string(), sim.state());
-    finish_manifest(rec, dir, sim, sim.state().step - first, wall(), "finished");
+    finish_manifest(rec, dir, sim, sim.state().step - first, loop, wall(), "finished");
     write_summary(dir, sim, rec, opt.quiet);
     return 0;
 }
