@@ -342,7 +342,12 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             for (std::size_t a = 0; a < m; ++a) local.push_back({i, row[a]});
         }
     });
-    // Concatenate the threads' rows in thread order, each thread copying its own.
+    // Concatenate the threads' rows in thread order, each thread copying its own; one thread's
+    // rows are the list as they are (the buffers are swapped, not copied).
+    if (thread_pairs_.size() == 1) {
+        pairs.swap(thread_pairs_[0].pairs);
+        return;
+    }
     std::vector<std::size_t> offset(thread_pairs_.size() + 1, 0);
     for (std::size_t t = 0; t < thread_pairs_.size(); ++t) offset[t + 1] = offset[t] + thread_pairs_[t].pairs.size();
     pairs.resize(offset.back());
