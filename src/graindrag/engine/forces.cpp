@@ -326,9 +326,9 @@ void gather_contacts(std::size_t m, std::size_t c0, const geometry::Box box,
 /// wrote and re-read seven per-contact arrays and kept its pointers on the stack.
 ///  - `Compact` = true: screen_pairs<true> has stored the disks, r_ij, |r_ij|² and spring of
 ///    each contact; read them;
-///  - `Compact` = false: only the offsets q; the pairs and springs are gathered, r_ij and
-///    |r_ij|² recomputed with the screening's arithmetic (so both give the same bits), and the
-///    disks stored for the scatter.
+///  - `Compact` = false: only the offsets q; a first pass gathers the pairs and stores their
+///    disks (for the main loop and the scatter), the main loop gathers the springs and
+///    recomputes r_ij and |r_ij|² with the screening's arithmetic (so both give the same bits).
 /// The arithmetic is contact_law's, in a fixed order of its own (each rounding written out,
 /// FMAs where marked); the tail runs in the same vector code under a mask, so every contact
 /// rounds the same way wherever it falls in a chunk.
@@ -365,6 +365,18 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const double* __restrict radius = d.radius.data();
     const double* __restrict inv_mass = d.inv_mass.data();
 
+    if constexpr (!Compact) {
+        // The disks of the touching pairs first, in a pass of their own: the main loop then
+        // reads them as the compact path does, from memory written long before, instead of
+        // through the chain touching → pair → disk (three dependent loads per lane, twice).
+        for (std::size_t k = 0; k < m; k += 8) {
+            const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
+            __m256i vi, vj;
+            split_pairs8(_mm512_i32gather_epi64(q, pairs + c0, 8), vi, vj);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // also for the scatter
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
+        }
+    }
     const PairCoefficients same_for_all = contact::pair_coefficients(law, 0.5);
     const __m512d k_n = _mm512_set1_pd(law.k_n), k_t = _mm512_set1_pd(law.k_t);
     const __m512d mu = _mm512_set1_pd(law.mu), step = _mm512_set1_pd(dt);
@@ -393,24 +405,19 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
             old_spring = _mm512_maskz_loadu_pd(live, spring + k);
         } else {
             const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
-            split_pairs8(_mm512_i32gather_epi64(q, pairs + c0, 8), vi, vj);
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // for the scatter
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
+            vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_i + k));
+            vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_j + k));
             old_spring = _mm512_mask_i32gather_pd(zero, live, q, spring_of + c0, 8);
             // r_ij and |r_ij|² exactly as screen_pairs computed them.
-            separation(xy, [&](std::size_t s) { return pairs[c0 + touching[k + s]].i; },
-                       [&](std::size_t s) { return pairs[c0 + touching[k + s]].j; }, dx, dy, d2);
+            separation(xy, [&](std::size_t s) { return disk_i[k + s]; },
+                       [&](std::size_t s) { return disk_j[k + s]; }, dx, dy, d2);
         }
         // Lanes past m: a harmless contact (unit distance) so that no lane divides by zero.
         dx = _mm512_mask_blend_pd(live, one, dx);
         d2 = _mm512_mask_blend_pd(live, one, d2);
         __m512d dvx, dvy;
-        if constexpr (Compact)
-            xy_differences8(v, [&](std::size_t s) { return disk_i[k + s]; },
-                            [&](std::size_t s) { return disk_j[k + s]; }, dvx, dvy);
-        else
-            xy_differences8(v, [&](std::size_t s) { return pairs[c0 + touching[k + s]].i; },
-                            [&](std::size_t s) { return pairs[c0 + touching[k + s]].j; }, dvx, dvy);
+        xy_differences8(v, [&](std::size_t s) { return disk_i[k + s]; },
+                        [&](std::size_t s) { return disk_j[k + s]; }, dvx, dvy);
         const __m512d r_i = _mm512_i32gather_pd(vi, radius, 8);
         const __m512d r_j = _mm512_i32gather_pd(vj, radius, 8);
         const __m512d omega_i = _mm512_i32gather_pd(vi, omega, 8);
