@@ -11,6 +11,7 @@ add_executable(graindrag_unit_tests
   unit/engine/forces_test.cpp
   unit/engine/integrator_test.cpp
   unit/engine/team_balance_test.cpp
+  unit/engine/system_builder_test.cpp
   unit/io/lammps_data_test.cpp
   unit/io/csv_state_test.cpp
   unit/io/snapshot_writer_test.cpp

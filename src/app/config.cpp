@@ -225,6 +225,7 @@ void fill_run(const Getter& g, RunConfig& c) {
         bad("init.velocity_spread", fmt::format("{}", c.packing.velocity_spread), "must be in [0, 1]");
     c.init_file = g.str("init", "file");
     c.init_format = choice(g, "init", "format", {"auto", "lammps", "csv"});
+    c.init_renumber = g.flag("init", "renumber");
     if (c.init_format == "auto" && !c.init_file.empty()) {
         const auto ext = c.init_file.substr(c.init_file.find_last_of('.') + 1);
         if (ext == "csv") c.init_format = "csv";

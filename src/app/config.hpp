@@ -35,6 +35,7 @@ struct RunConfig {
     bool allow_large_dt = false;
     std::string init_file;    ///< empty: generate a packing
     std::string init_format;  ///< "lammps" or "csv" (resolved from "auto")
+    bool init_renumber = true;  ///< loaded mobile grains in space-filling order
     int threads = 0;
     std::string resolved_toml;  ///< every key with its final value, for the run directory
 };

@@ -18,6 +18,8 @@ struct RunDirectory {
     [[nodiscard]] std::filesystem::path checkpoint() const { return root / "checkpoint.bin"; }
     [[nodiscard]] std::filesystem::path snapshots() const { return root / "snapshots"; }
     [[nodiscard]] std::filesystem::path initial_data() const { return root / "initial.data"; }
+    /// graindrag's grain id against the input file's, when init.renumber reordered them.
+    [[nodiscard]] std::filesystem::path renumbering() const { return root / "renumbering.csv"; }
     [[nodiscard]] std::filesystem::path final_data() const { return root / "final.data"; }
     [[nodiscard]] std::filesystem::path summary() const { return root / "summary.json"; }
 

@@ -169,6 +169,27 @@ TEST(Cli, StartsFromLammpsDataAndCsvAndRunsWithoutIntruder) {
     ASSERT_EQ(from_csv.status, 0) << from_csv.err;
     const std::string final_data = slurp(dir / "c" / "final.data");
     EXPECT_NE(final_data.find("2 atoms"), std::string::npos) << final_data.substr(0, 400);
+    // graindrag's own files are already in its numbering: no map.
+    EXPECT_FALSE(fs::exists(dir / "b" / "renumbering.csv"));
+}
+
+// Grains listed out of space-filling order are renumbered (init.renumber, the default), and
+// renumbering.csv maps the outputs' ids to the file's; with renumber = false the file's order
+// stays and there is no map.
+TEST(Cli, LoadedGrainsAreRenumberedWithAMapToTheFilesIds) {
+    const auto dir = scratch("renumber");
+    // Strips of 2 d from y = -10: rows 2 and 3 lie in strip 2 (x ascending), row 1 in strip 7.
+    std::ofstream(dir / "grains.csv") << "x,y,diameter\n5,5,1\n-5,-5,1.4\n0,-5,1\n";
+    const std::string args = "run --set output.progress=none --set intruder.enabled=false --set system.boundary_y=periodic "
+                             "--set system.box_length_x=20 --set system.box_length_y=20 --set time.steps=10 --set init.file=" +
+                             (dir / "grains.csv").string();
+    ASSERT_EQ(run(args + " --out " + (dir / "a").string(), dir).status, 0);
+    EXPECT_EQ(slurp(dir / "a" / "renumbering.csv"), "id,input_id\n1,2\n2,3\n3,1\n");
+    const std::string initial = slurp(dir / "a" / "initial.data");
+    EXPECT_NE(initial.find("\n1 2 1.4 "), std::string::npos) << "grain 1 is the file's row 2 (1.4 d)";
+    ASSERT_EQ(run(args + " --set init.renumber=false --out " + (dir / "b").string(), dir).status, 0);
+    EXPECT_FALSE(fs::exists(dir / "b" / "renumbering.csv"));
+    EXPECT_NE(slurp(dir / "b" / "initial.data").find("\n2 2 1.4 "), std::string::npos) << "file order kept";
 }
 
 // SIGINT mid-run writes a checkpoint and exits 130; resuming finishes the run and matches an

@@ -43,17 +43,26 @@ std::string now_iso() {
 }
 
 /// The initial state from a file or a fresh packing; dt is re-resolved for loaded grains.
-engine::State initial_state(RunConfig& cfg) {
+/// `input_id`: each disk's id in the input file when init.renumber changed their order, else
+/// left empty.
+engine::State initial_state(RunConfig& cfg, std::vector<long long>& input_id) {
+    input_id.clear();
     if (cfg.init_file.empty()) return engine::build_packed_state(cfg.system, cfg.intruder, cfg.packing);
     engine::State s;
     if (cfg.init_format == "lammps") {
         const auto data = io::read_lammps_data(cfg.init_file, cfg.system.periodic_y);
-        s = engine::build_loaded_state(data.box, data.grains, cfg.intruder, cfg.packing.seed);
+        s = engine::build_loaded_state(data.box, data.grains, cfg.intruder, cfg.packing.seed,
+                                       cfg.init_renumber, &input_id);
     } else {
         const auto grains = io::read_csv_grains(cfg.init_file);
         s = engine::build_loaded_state(engine::box_for(cfg.system, cfg.intruder), grains, cfg.intruder,
-                                       cfg.packing.seed);
+                                       cfg.packing.seed, cfg.init_renumber, &input_id);
     }
+    // Ids unchanged (a file graindrag wrote, say, with renumber = false): nothing to map.
+    bool same_ids = true;
+    for (std::size_t i = 0; i < input_id.size() && same_ids; ++i)
+        same_ids = input_id[i] == 0 || input_id[i] == static_cast<long long>(i) + 1;
+    if (same_ids) input_id.clear();
     double m_min = 1e300;
     for (std::size_t i = 0; i < s.disks.n_mobile; ++i) m_min = std::min(m_min, 1.0 / s.disks.inv_mass[i]);
     cfg.engine.dt = resolve_time_step(cfg.dt_requested, cfg.dt_fraction, cfg.allow_large_dt, cfg.engine.contact, m_min);
@@ -145,6 +154,7 @@ int run_command(const RunOptions& opt) {
     RunDirectory dir{resuming ? *opt.resume : opt.out};
     RunConfig cfg;
     engine::State state;
+    std::vector<long long> input_id;  // per disk, when init.renumber changed the grains' ids
     if (resuming) {
         if (!std::filesystem::exists(dir.checkpoint()))
             throw ConfigError(fmt::format("--resume {}: no checkpoint.bin there", dir.root.string()));
@@ -157,7 +167,7 @@ int run_command(const RunOptions& opt) {
         if (std::filesystem::exists(dir.root) && !opt.force)
             throw ConfigError(fmt::format("--out {}: the directory exists; add --force to replace it or use "
                                           "--resume {} to continue it", dir.root.string(), dir.root.string()));
-        state = initial_state(cfg);
+        state = initial_state(cfg, input_id);
     }
 #ifdef GRAINDRAG_OPENMP
     if (cfg.threads > 0) omp_set_num_threads(cfg.threads);
@@ -175,6 +185,12 @@ int run_command(const RunOptions& opt) {
         dir.create(opt.force);
         std::ofstream(dir.config()) << cfg.resolved_toml;
         io::write_lammps_data(dir.initial_data().string(), sim.state());
+        if (!input_id.empty()) {  // the outputs' grain ids (i + 1) against the input file's
+            std::ofstream map(dir.renumbering());
+            map << "id,input_id\n";
+            for (std::size_t i = 0; i < input_id.size(); ++i) map << i + 1 << ',' << input_id[i] << '\n';
+            if (!map) throw IoError(fmt::format("{}: write failed", dir.renumbering().string()));
+        }
         rec.manifest = {{"program", "graindrag"}, {"version", version}, {"git_revision", git_revision},
                         {"seed", cfg.packing.seed}, {"n_grains", sim.state().disks.n_mobile},
                         {"n_fixed", sim.state().disks.size() - sim.state().disks.n_mobile},

@@ -130,15 +130,8 @@ State build_packed_state(const SystemParams& system, const IntruderParams& intru
     // Restore the true masses and inertia of the full-size grains, numbering them in space-
     // filling order (rows of 2 d strips, alternating direction): neighbours get nearby indices,
     // so a thread's pairs and its disks share cache lines instead of bouncing between cores.
-    std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[i] = i;
-    const auto strip = [&](std::size_t i) { return std::floor((d.position[i].y + 0.5 * box.length_y) / 2.0); };
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const double sa = strip(a), sb = strip(b);
-        if (sa != sb) return sa < sb;
-        const bool reverse = static_cast<long>(sa) % 2 != 0;
-        return reverse ? d.position[a].x > d.position[b].x : d.position[a].x < d.position[b].x;
-    });
+    const std::vector<std::size_t> order =
+        space_filling_order(box, std::vector<Vec2>(d.position.begin(), d.position.begin() + static_cast<std::ptrdiff_t>(n)));
     Disks full;
     for (std::size_t i : order) full.add(d.position[i], diameters[i], false);
     if (!box.periodic_y) add_wall_grains(box, full);
@@ -157,22 +150,57 @@ State build_packed_state(const SystemParams& system, const IntruderParams& intru
     return state;
 }
 
+std::vector<std::size_t> space_filling_order(const geometry::Box& box, const std::vector<Vec2>& positions) {
+    std::vector<std::size_t> order(positions.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto strip = [&](std::size_t i) { return std::floor((positions[i].y + 0.5 * box.length_y) / 2.0); };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const double sa = strip(a), sb = strip(b);
+        if (sa != sb) return sa < sb;
+        const bool reverse = static_cast<long>(sa) % 2 != 0;
+        return reverse ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
+    });
+    return order;
+}
+
 State build_loaded_state(const geometry::Box& box, const std::vector<LoadedGrain>& grains,
-                         const IntruderParams& intruder, std::uint64_t seed) {
+                         const IntruderParams& intruder, std::uint64_t seed, bool renumber,
+                         std::vector<long long>* input_id) {
     State state;
     state.box = box;
     state.intruder = make_intruder(intruder, seed);
     bool any_fixed = false;
-    for (const auto& g : grains) {
+    std::vector<std::size_t> mobile;  // indices into grains, in the order they become disks
+    std::vector<Vec2> wrapped;        // their positions in the primary cell
+    for (std::size_t k = 0; k < grains.size(); ++k) {
+        const LoadedGrain& g = grains[k];
         if (g.fixed) { any_fixed = true; continue; }
         if (!(g.diameter > 0.0)) throw ConfigError(fmt::format("grain diameter {} in the input file: must be > 0", g.diameter));
+        mobile.push_back(k);
         Vec2 p = g.position;
-        state.disks.add(p, g.diameter, false, g.velocity, g.angular_velocity);
+        box.wrap(p);
+        wrapped.push_back(p);
+    }
+    if (renumber) {
+        const std::vector<std::size_t> order = space_filling_order(box, wrapped);
+        std::vector<std::size_t> sorted(mobile.size());
+        for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = mobile[order[k]];
+        mobile.swap(sorted);
+    }
+    if (input_id) input_id->clear();
+    for (const std::size_t k : mobile) {
+        const LoadedGrain& g = grains[k];
+        state.disks.add(g.position, g.diameter, false, g.velocity, g.angular_velocity);
         state.disks.image_x.back() = box.wrap(state.disks.position.back());
+        if (input_id) input_id->push_back(g.id);
     }
     for (const auto& g : grains)
-        if (g.fixed) state.disks.add(g.position, g.diameter, true);
+        if (g.fixed) {
+            state.disks.add(g.position, g.diameter, true);
+            if (input_id) input_id->push_back(g.id);
+        }
     if (!box.periodic_y && !any_fixed) add_wall_grains(box, state.disks);
+    if (input_id) input_id->resize(state.disks.size(), 0);  // added wall grains: no input id
     if (state.disks.n_mobile == 0) throw ConfigError("the input file holds no mobile grains");
     return state;
 }

@@ -64,6 +64,12 @@ Intruder make_intruder(const IntruderParams& p, std::uint64_t seed);
 State build_packed_state(const SystemParams& system, const IntruderParams& intruder,
                          const PackingParams& packing);
 
+/// The order in which the packer numbers grains: strips of 2 d in y from the bottom, each
+/// strip along x, alternating direction (a space-filling path), ties kept in input order.
+/// Neighbours get nearby indices, so a force block's pairs and disks share cache lines and a
+/// thread's disks lie together in space.
+std::vector<std::size_t> space_filling_order(const geometry::Box& box, const std::vector<Vec2>& positions);
+
 /// Grains read from a file (positions, diameters, velocities, ω; `fixed` marks wall grains).
 struct LoadedGrain {
     Vec2 position{};
@@ -71,11 +77,18 @@ struct LoadedGrain {
     Vec2 velocity{};
     double angular_velocity = 0.0;
     bool fixed = false;
+    long long id = 0;  ///< in the input file: the LAMMPS atom id, the CSV row (from 1); 0 if none
 };
 
 /// A state from loaded grains: mobile grains first, then fixed ones; bumpy walls are added
-/// when the box has walls and the file brought no fixed grains.
+/// when the box has walls and the file brought no fixed grains. `renumber`: the mobile grains
+/// in space_filling_order (as a packed bed is numbered) instead of the file's order. A file in
+/// another order (random, say, or written by another program) otherwise runs slower: for a
+/// randomly ordered one 1.13× on 1 thread and 1.31× on 2 at N = 10⁴, 1.3× on 1 at 1.6·10⁵
+/// (paired runs). `input_id`, if given, receives each disk's LoadedGrain::id (0 for added wall
+/// grains).
 State build_loaded_state(const geometry::Box& box, const std::vector<LoadedGrain>& grains,
-                         const IntruderParams& intruder, std::uint64_t seed);
+                         const IntruderParams& intruder, std::uint64_t seed, bool renumber = false,
+                         std::vector<long long>* input_id = nullptr);
 
 }  // namespace graindrag::engine

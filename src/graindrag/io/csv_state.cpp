@@ -130,6 +130,7 @@ std::vector<engine::LoadedGrain> read_csv_grains(const std::string& path) {
         g.velocity = {value[col_vx], value[col_vy]};
         g.angular_velocity = value[col_omega];
         g.fixed = value[col_fixed] == 1.0;
+        g.id = static_cast<long long>(grains.size()) + 1;  // its row among the grains
         grains.push_back(g);
     }
     if (is.bad()) throw IoError(fmt::format("{}: read error", path));

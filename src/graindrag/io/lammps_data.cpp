@@ -355,6 +355,7 @@ private:
         const double hx = 0.5 * out.box.length_x, hy = 0.5 * out.box.length_y;
         for (const std::size_t k : order) {
             engine::LoadedGrain g = atoms_[k].grain;
+            g.id = atoms_[k].id;
             g.position.x -= cx;
             g.position.y -= cy;
             // Only positions outside the primary cell are wrapped, so in-box values stay exact.

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// Loaded states: grains from a file in any order are numbered as a packed bed is, and each
+// disk keeps its id in the file.
+#include "graindrag/engine/system_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "graindrag/core/rng.hpp"
+
+using namespace graindrag;
+using namespace graindrag::engine;
+
+namespace {
+
+/// The packed bed's grains as a file would list them: in `order`, ids from 1 in that order.
+std::vector<LoadedGrain> as_file(const State& s, const std::vector<std::size_t>& order) {
+    std::vector<LoadedGrain> grains;
+    for (const std::size_t i : order) {
+        LoadedGrain g;
+        g.position = s.disks.position[i];
+        g.diameter = 2.0 * s.disks.radius[i];
+        g.velocity = s.disks.velocity[i];
+        g.angular_velocity = s.disks.angular_velocity[i];
+        g.fixed = s.disks.is_fixed(i);
+        g.id = static_cast<long long>(grains.size()) + 1;
+        grains.push_back(g);
+    }
+    return grains;
+}
+
+}  // namespace
+
+TEST(LoadedState, ShuffledGrainsAreRenumberedAsThePackerNumbersThem) {
+    for (const bool walls : {false, true}) {
+        SystemParams sys{.n_grains = 600, .periodic_y = !walls};
+        const State packed = build_packed_state(sys, IntruderParams{.present = false},
+                                                PackingParams{.seed = 3, .velocity_spread = 0.01});
+        const std::size_t n = packed.disks.size();
+        std::vector<std::size_t> shuffled(n);
+        std::iota(shuffled.begin(), shuffled.end(), std::size_t{0});
+        Rng rng(11);
+        for (std::size_t k = n - 1; k > 0; --k)
+            std::swap(shuffled[k], shuffled[static_cast<std::size_t>(rng.uniform() * static_cast<double>(k + 1)) % (k + 1)]);
+        const std::vector<LoadedGrain> file = as_file(packed, shuffled);
+
+        std::vector<long long> input_id;
+        const State renumbered =
+            build_loaded_state(packed.box, file, IntruderParams{.present = false}, 1, true, &input_id);
+        ASSERT_EQ(renumbered.disks.size(), n);
+        ASSERT_EQ(renumbered.disks.n_mobile, packed.disks.n_mobile);
+        ASSERT_EQ(input_id.size(), n);
+        long long previous_fixed = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            // The mobile grains in the packer's numbering, grain for grain; the fixed wall
+            // grains after them in the file's order.
+            if (i < packed.disks.n_mobile) {
+                EXPECT_EQ(renumbered.disks.position[i], packed.disks.position[i]) << i;
+                EXPECT_EQ(renumbered.disks.radius[i], packed.disks.radius[i]) << i;
+                EXPECT_EQ(renumbered.disks.velocity[i], packed.disks.velocity[i]) << i;
+            } else {
+                EXPECT_GT(input_id[i], previous_fixed) << i;
+                previous_fixed = input_id[i];
+            }
+            // And each disk names its line in the file.
+            const LoadedGrain& line = file[static_cast<std::size_t>(input_id[i] - 1)];
+            EXPECT_EQ(line.position, renumbered.disks.position[i]) << i;
+            EXPECT_EQ(line.diameter, 2.0 * renumbered.disks.radius[i]) << i;
+            EXPECT_EQ(line.fixed, renumbered.disks.is_fixed(i)) << i;
+        }
+        if (walls) EXPECT_GT(n, packed.disks.n_mobile) << "the bed has wall grains";
+        // Without renumbering the mobile grains keep the file's order.
+        const State kept = build_loaded_state(packed.box, file, IntruderParams{.present = false}, 1, false, &input_id);
+        long long previous = 0;
+        for (std::size_t i = 0; i < kept.disks.n_mobile; ++i) {
+            EXPECT_GT(input_id[i], previous);
+            previous = input_id[i];
+        }
+    }
+}
+
+TEST(LoadedState, SpaceFillingOrderWalksStripsInAlternatingDirections) {
+    const geometry::Box box{20.0, 8.0, true};
+    // Two strips of 2 d: y in [-4, -2) and [-2, 0); x ascending in the first, descending in
+    // the second; equal positions keep their input order.
+    const std::vector<Vec2> positions{{3.0, -1.0}, {-5.0, -3.5}, {1.0, -3.0}, {-2.0, -1.5}, {1.0, -3.0}, {7.0, -1.9}};
+    EXPECT_EQ(space_filling_order(box, positions), (std::vector<std::size_t>{1, 2, 4, 5, 0, 3}));
+}
