@@ -169,13 +169,17 @@ TEST(Cli, StartsFromLammpsDataAndCsvAndRunsWithoutIntruder) {
     ASSERT_EQ(from_csv.status, 0) << from_csv.err;
     const std::string final_data = slurp(dir / "c" / "final.data");
     EXPECT_NE(final_data.find("2 atoms"), std::string::npos) << final_data.substr(0, 400);
-    // graindrag's own files are already in its numbering: no map.
-    EXPECT_FALSE(fs::exists(dir / "b" / "renumbering.csv"));
+    // A packed bed's initial.data is already in graindrag's numbering: no map.
+    const auto from_initial = run("run " + small + "--set time.steps=10 --set init.file=" +
+                                  (dir / "a" / "initial.data").string() + " --out " + (dir / "d").string(), dir);
+    ASSERT_EQ(from_initial.status, 0) << from_initial.err;
+    EXPECT_FALSE(fs::exists(dir / "d" / "renumbering.csv"));
+    EXPECT_EQ(slurp(dir / "d" / "initial.data").substr(200), slurp(dir / "a" / "initial.data").substr(200));
 }
 
 // Grains listed out of space-filling order are renumbered (init.renumber, the default), and
 // renumbering.csv maps the outputs' ids to the file's; with renumber = false the file's order
-// stays and there is no map.
+// stays and there is no map. (A packed bed's own initial.data loads unchanged: see above.)
 TEST(Cli, LoadedGrainsAreRenumberedWithAMapToTheFilesIds) {
     const auto dir = scratch("renumber");
     // Strips of 2 d from y = -10: rows 2 and 3 lie in strip 2 (x ascending), row 1 in strip 7.
