@@ -71,7 +71,9 @@ TEST(LoadedState, ShuffledGrainsAreRenumberedAsThePackerNumbersThem) {
             EXPECT_EQ(line.diameter, 2.0 * renumbered.disks.radius[i]) << i;
             EXPECT_EQ(line.fixed, renumbered.disks.is_fixed(i)) << i;
         }
-        if (walls) EXPECT_GT(n, packed.disks.n_mobile) << "the bed has wall grains";
+        if (walls) {
+            EXPECT_GT(n, packed.disks.n_mobile) << "the bed has wall grains";
+        }
         // Without renumbering the mobile grains keep the file's order.
         const State kept = build_loaded_state(packed.box, file, IntruderParams{.present = false}, 1, false, &input_id);
         long long previous = 0;
