@@ -171,17 +171,18 @@ State build_loaded_state(const geometry::Box& box, const std::vector<LoadedGrain
     state.intruder = make_intruder(intruder, seed);
     bool any_fixed = false;
     std::vector<std::size_t> mobile;  // indices into grains, in the order they become disks
-    std::vector<Vec2> wrapped;        // their positions in the primary cell
     for (std::size_t k = 0; k < grains.size(); ++k) {
-        const LoadedGrain& g = grains[k];
-        if (g.fixed) { any_fixed = true; continue; }
-        if (!(g.diameter > 0.0)) throw ConfigError(fmt::format("grain diameter {} in the input file: must be > 0", g.diameter));
+        if (grains[k].fixed) { any_fixed = true; continue; }
+        if (!(grains[k].diameter > 0.0))
+            throw ConfigError(fmt::format("grain diameter {} in the input file: must be > 0", grains[k].diameter));
         mobile.push_back(k);
-        Vec2 p = g.position;
-        box.wrap(p);
-        wrapped.push_back(p);
     }
     if (renumber) {
+        std::vector<Vec2> wrapped(mobile.size());  // positions in the primary cell, the sort's key
+        for (std::size_t k = 0; k < mobile.size(); ++k) {
+            wrapped[k] = grains[mobile[k]].position;
+            box.wrap(wrapped[k]);
+        }
         const std::vector<std::size_t> order = space_filling_order(box, wrapped);
         std::vector<std::size_t> sorted(mobile.size());
         for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = mobile[order[k]];
