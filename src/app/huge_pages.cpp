@@ -5,7 +5,10 @@
 // indices (the partners j of a row, the spill targets), so with 4 KiB pages most of those
 // reads also missed the TLB. Debian's kernels give huge pages only on request
 // (transparent_hugepage = madvise), so every allocation of 2 MiB or more is aligned to 2 MiB and
-// marked MADV_HUGEPAGE before it is first touched. Smaller ones go to malloc as before. This
+// marked MADV_HUGEPAGE before it is first touched. Every allocation of 4 KiB or more starts on
+// a cache line (64 bytes): glibc's malloc gives 16, and a bed of 10⁴ grains (arrays of 80–320
+// kB) had every 64-byte vector load of the kick-drift split over two lines (2–4% of the step,
+// docs/performance.md, session 8). Smaller ones go to malloc as before. This
 // replaces the global operator new/delete of the graindrag executable only (not of the
 // libraries or the tests). Without Linux's madvise it is plain malloc.
 #include <cstddef>
@@ -20,6 +23,8 @@ namespace {
 
 constexpr std::size_t huge_page = std::size_t{2} << 20;
 constexpr std::size_t huge_threshold = std::size_t{2} << 20;
+constexpr std::size_t cache_line = 64;
+constexpr std::size_t cache_line_from = 4096;
 
 void* allocate(std::size_t n, std::size_t alignment) {
     if (n == 0) n = 1;
@@ -32,6 +37,7 @@ void* allocate(std::size_t n, std::size_t alignment) {
         return p;
     }
 #endif
+    if (n >= cache_line_from && alignment < cache_line) alignment = cache_line;
     if (alignment <= alignof(std::max_align_t)) return std::malloc(n);
     if (posix_memalign(&p, alignment, n) != 0) return nullptr;
     return p;

@@ -198,8 +198,8 @@ TEST(Determinism, BlowUpStopsAtTheSameStepAndStateOnAnyThreadCount) {
     omp_set_num_threads(saved);
     expect_identical(stopped[0], stopped[1]);
     for (std::size_t i = 0; i < stopped[0].disks.size(); ++i) {
-        ASSERT_EQ(stopped[0].disks.force[i], stopped[1].disks.force[i]) << "disk " << i;
-        ASSERT_EQ(stopped[0].disks.torque[i], stopped[1].disks.torque[i]) << "disk " << i;
+        ASSERT_EQ(stopped[0].disks.load[i].force, stopped[1].disks.load[i].force) << "disk " << i;
+        ASSERT_EQ(stopped[0].disks.load[i].torque, stopped[1].disks.load[i].torque) << "disk " << i;
     }
 }
 

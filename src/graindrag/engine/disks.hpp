@@ -77,6 +77,18 @@ std::size_t heap_bytes(const std::vector<T>& v) {
     return v.capacity() * sizeof(T);
 }
 
+/// The contact load on one disk in a step: F and T in one 32-byte record, so that the force
+/// pass adds a contact to each of its disks with one 256-bit read-modify-write (two of them per
+/// cache line), and the kick-drift reads one stream instead of two. `unused` pads the record
+/// to 32 bytes and stays 0.
+struct alignas(32) Load {
+    Vec2 force;           ///< contact force summed this step          [k_n d]
+    double torque = 0.0;  ///< contact torque about +z                 [k_n d²]
+    double unused = 0.0;
+    friend bool operator==(const Load&, const Load&) = default;
+};
+static_assert(sizeof(Load) == 32);
+
 /// All disks of the bed. Index i names the same disk in every array. The first `n_mobile`
 /// disks move; the rest are fixed grains (the bumpy walls) with inv_mass = inv_inertia = 0.
 struct Disks {
@@ -85,8 +97,7 @@ struct Disks {
     std::vector<Vec2> velocity;            ///<                                         [d/τ]
     std::vector<double> angle;             ///< rotation angle about +z (for output)    [rad]
     std::vector<double> angular_velocity;  ///< ω about +z                              [1/τ]
-    std::vector<Vec2> force;               ///< contact force summed this step          [k_n d]
-    std::vector<double> torque;            ///< contact torque about +z                 [k_n d²]
+    std::vector<Load> load;                ///< contact force and torque this step      [k_n d, k_n d²]
     std::vector<double> radius;            ///< d_i/2                                   [d]
     std::vector<double> inv_mass;          ///< 1/m_i, m_i = (d_i/d)² m; 0 if fixed     [1/m]
     std::vector<double> inv_inertia;       ///< 1/I_i, I_i = m_i d_i²/8; 0 if fixed     [1/(m d²)]
@@ -100,14 +111,14 @@ struct Disks {
     /// Release the spare capacity left by `add` (push_back doubles).
     void shrink_to_fit() {
         position.shrink_to_fit(); image_x.shrink_to_fit(); velocity.shrink_to_fit();
-        angle.shrink_to_fit(); angular_velocity.shrink_to_fit(); force.shrink_to_fit();
-        torque.shrink_to_fit(); radius.shrink_to_fit(); inv_mass.shrink_to_fit();
+        angle.shrink_to_fit(); angular_velocity.shrink_to_fit(); load.shrink_to_fit();
+        radius.shrink_to_fit(); inv_mass.shrink_to_fit();
         inv_inertia.shrink_to_fit(); external_force.shrink_to_fit(); external_torque.shrink_to_fit();
     }
     [[nodiscard]] std::size_t memory_bytes() const {
         return heap_bytes(position) + heap_bytes(image_x) + heap_bytes(velocity) +
-               heap_bytes(angle) + heap_bytes(angular_velocity) + heap_bytes(force) +
-               heap_bytes(torque) + heap_bytes(radius) + heap_bytes(inv_mass) +
+               heap_bytes(angle) + heap_bytes(angular_velocity) + heap_bytes(load) +
+               heap_bytes(radius) + heap_bytes(inv_mass) +
                heap_bytes(inv_inertia) + heap_bytes(external_force) + heap_bytes(external_torque);
     }
     [[nodiscard]] bool is_fixed(std::size_t i) const { return i >= n_mobile; }
@@ -120,8 +131,7 @@ struct Disks {
         velocity.push_back(fixed ? Vec2{} : v);
         angle.push_back(0.0);
         angular_velocity.push_back(fixed ? 0.0 : omega);
-        force.push_back({});
-        torque.push_back(0.0);
+        load.push_back({});
         radius.push_back(0.5 * diameter);
         inv_mass.push_back(fixed ? 0.0 : 1.0 / mass);
         inv_inertia.push_back(fixed ? 0.0 : 8.0 / (mass * diameter * diameter));

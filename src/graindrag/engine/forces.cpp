@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 // Screening, contact law and scatter input in AVX-512 kernels (screen_pairs, contact_kernel);
@@ -13,8 +14,6 @@
 #endif
 #if defined(__AVX512F__)
 #include <immintrin.h>
-#elif defined(__SSE2__)
-#include <emmintrin.h>  // the scatter's 128-bit (F_x, F_y) adds
 #endif
 // GCC 12 warns "may be used uninitialized" inside its own AVX-512 headers (the undefined
 // pass-through operands of some intrinsics): a known false positive.
@@ -354,11 +353,13 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const double* __restrict dy_in = work.contact_dy.data();
     const double* __restrict dist2_in = work.contact_dist2.data();
     double* __restrict spring = work.spring.data();
-    double* __restrict force_xy = work.force_xy.data();
-    const __m512i xy_first = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
-    const __m512i xy_second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
-    double* __restrict torque_i = work.torque_i.data();
-    double* __restrict torque_j = work.torque_j.data();
+    double* __restrict contact_load = work.contact_load.data();
+    // Interleaving four vectors of eight into eight records (a, b, c, e): a and b pairwise
+    // (lanes 0–3 or 4–7), then two such pairs into two records per zmm.
+    const __m512i pairs_first = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
+    const __m512i pairs_second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+    const __m512i records_first = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
+    const __m512i records_second = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
     const double* xy = &d.position[0].x;
     const double* v = &d.velocity[0].x;
     const double* __restrict omega = d.angular_velocity.data();
@@ -458,14 +459,21 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
             slides_back ? _mm512_div_pd(_mm512_xor_pd(_mm512_add_pd(tangential, damping_t), sign), k_t)
                         : zero;
         _mm512_storeu_pd(spring + k, _mm512_mask_blend_pd(sliding, stretched, slid_spring));
-        // F = F_n n + F_t t on i; τ_i = −a_i F_t, τ_j = −a_j F_t.
-        // (F_x, F_y) interleaved per contact, for the scatter's one 128-bit load per contact.
+        // F = F_n n + F_t t on i; τ_i = −a_i F_t, τ_j = −a_j F_t; stored per contact as the
+        // record (F_x, F_y, τ_i, τ_j), for the scatter's one 256-bit load per contact.
         const __m512d f_x = _mm512_fmsub_pd(normal, nx, _mm512_mul_pd(tangential, ny));
         const __m512d f_y = _mm512_fmadd_pd(normal, ny, _mm512_mul_pd(tangential, nx));
-        _mm512_storeu_pd(force_xy + 2 * k, _mm512_permutex2var_pd(f_x, xy_first, f_y));
-        _mm512_storeu_pd(force_xy + 2 * k + 8, _mm512_permutex2var_pd(f_x, xy_second, f_y));
-        _mm512_storeu_pd(torque_i + k, _mm512_xor_pd(_mm512_mul_pd(a_i, tangential), sign));
-        _mm512_storeu_pd(torque_j + k, _mm512_xor_pd(_mm512_mul_pd(a_j, tangential), sign));
+        const __m512d t_i = _mm512_xor_pd(_mm512_mul_pd(a_i, tangential), sign);
+        const __m512d t_j = _mm512_xor_pd(_mm512_mul_pd(a_j, tangential), sign);
+        const __m512d f03 = _mm512_permutex2var_pd(f_x, pairs_first, f_y);   // (F_x, F_y) of 0–3
+        const __m512d f47 = _mm512_permutex2var_pd(f_x, pairs_second, f_y);
+        const __m512d t03 = _mm512_permutex2var_pd(t_i, pairs_first, t_j);   // (τ_i, τ_j) of 0–3
+        const __m512d t47 = _mm512_permutex2var_pd(t_i, pairs_second, t_j);
+        double* out = contact_load + 4 * k;
+        _mm512_storeu_pd(out, _mm512_permutex2var_pd(f03, records_first, t03));
+        _mm512_storeu_pd(out + 8, _mm512_permutex2var_pd(f03, records_second, t03));
+        _mm512_storeu_pd(out + 16, _mm512_permutex2var_pd(f47, records_first, t47));
+        _mm512_storeu_pd(out + 24, _mm512_permutex2var_pd(f47, records_second, t47));
         const __mmask8 larger = _mm512_mask_cmp_pd_mask(live, overlap, best_overlap, _CMP_GT_OQ);
         best_overlap = _mm512_mask_mov_pd(best_overlap, larger, overlap);
         best_contact = _mm512_mask_mov_epi64(
@@ -509,24 +517,24 @@ std::size_t pad_contacts(std::size_t m, ContactChunk& work) {
 /// disk j when j < row_end, else onto the block's spill list; the new springs back into the
 /// list; the block's largest overlap. Disk i gets its row's forces by plain read-modify-write:
 /// a register accumulator per row needs a branch on "new row" that mispredicts, rows holding
-/// about one contact each. Restrict pointers so that the chunk arrays' addresses stay in
-/// registers across the stores to the forces.
+/// about one contact each. With AVX-512 each disk's (F, T) is one 256-bit add under a mask
+/// (Load's fourth lane stays 0), the same additions as the scalar ones. Restrict pointers so
+/// that the chunk arrays' addresses stay in registers across the stores to the loads.
 void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict chunk_springs,
-                      Vec2* __restrict force, double* __restrict torque, ContactChunk& work,
-                      ForceBlock& blk) {
+                      Load* __restrict load, ContactChunk& work, ForceBlock& blk) {
     const std::uint32_t* __restrict touching = work.touching.data();
     const std::uint32_t* __restrict disk_i = work.disk_i.data();
     const std::uint32_t* __restrict disk_j = work.disk_j.data();
     const double* __restrict spring = work.spring.data();
 #if defined(GRAINDRAG_AVX512_CONTACTS)
-    const double* __restrict force_xy = work.force_xy.data();  // contact_kernel's (F_x, F_y)
+    const double* __restrict contact_load = work.contact_load.data();  // (F_x, F_y, τ_i, τ_j)
+    const __m256d negate_force = _mm256_setr_pd(-0.0, -0.0, 0.0, 0.0);
+    const __m256d first_three = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, -1, -1, 0));
 #else
     const double* __restrict fx = work.fx.data();
     const double* __restrict fy = work.fy.data();
-#endif
     const double* __restrict torque_i = work.torque_i.data();
     const double* __restrict torque_j = work.torque_j.data();
-#if !defined(GRAINDRAG_AVX512_CONTACTS)
     const double* __restrict overlap = work.overlap.data();
 #endif
     // Spills go to a chunk-sized buffer first: a push_back in the loop is a call, around which
@@ -539,33 +547,35 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
         const std::uint32_t i = disk_i[k], j = disk_j[k];
         chunk_springs[touching[k]] = spring[k];
 #if defined(GRAINDRAG_AVX512_CONTACTS)
-        const __m128d f = _mm_loadu_pd(force_xy + 2 * k);
-        _mm_storeu_pd(&force[i].x, _mm_add_pd(_mm_loadu_pd(&force[i].x), f));
-#elif defined(__SSE2__)
-        // (F_x, F_y) as one 128-bit add to each disk: the same two additions, fewer µops.
-        const __m128d f = _mm_unpacklo_pd(_mm_load_sd(fx + k), _mm_load_sd(fy + k));
-        _mm_storeu_pd(&force[i].x, _mm_add_pd(_mm_loadu_pd(&force[i].x), f));
-#else
-        force[i].x += fx[k];
-        force[i].y += fy[k];
-#endif
-        torque[i] += torque_i[k];
+        // (F_x, F_y, τ_i, 0) and (−F_x, −F_y, τ_j, 0): x − F is x + (−F), bit for bit. The
+        // fourth lane is cleared in registers, not by a masked add: the compiler makes that a
+        // masked store, which a later load of the same disk cannot take its data from (on
+        // this CPU), and the scatter ran 1.6× slower.
+        const __m256d contact = _mm256_loadu_pd(contact_load + 4 * k);
+        const __m256d on_i = _mm256_and_pd(contact, first_three);
+        const __m256d on_j =
+            _mm256_and_pd(_mm256_xor_pd(_mm256_permute_pd(contact, 0b1110), negate_force), first_three);
+        double* at_i = &load[i].force.x;
+        _mm256_store_pd(at_i, _mm256_add_pd(_mm256_load_pd(at_i), on_i));
         if (j < row_end) {
-#if defined(__SSE2__)
-            _mm_storeu_pd(&force[j].x, _mm_sub_pd(_mm_loadu_pd(&force[j].x), f));
-#else
-            force[j].x -= fx[k];
-            force[j].y -= fy[k];
-#endif
-            torque[j] += torque_j[k];
-        } else {  // another block's disk, or a wall grain
-#if defined(GRAINDRAG_AVX512_CONTACTS)
-            spill[n_spilled++] = {j, -_mm_cvtsd_f64(f), -_mm_cvtsd_f64(_mm_unpackhi_pd(f, f)), torque_j[k]};
-#else
-            spill[n_spilled++] = {j, -fx[k], -fy[k], torque_j[k]};
-#endif
+            double* at_j = &load[j].force.x;
+            _mm256_store_pd(at_j, _mm256_add_pd(_mm256_load_pd(at_j), on_j));
+        } else {  // another block's disk, or a wall grain: (F_x, F_y, T) and then the disk
+            static_assert(sizeof(SpilledForce) == 32 && offsetof(SpilledForce, force_x) == 0);
+            _mm256_storeu_pd(&spill[n_spilled].force_x, on_j);  // its fourth lane is `disk`'s
+            spill[n_spilled++].disk = j;
         }
-#if !defined(GRAINDRAG_AVX512_CONTACTS)
+#else
+        load[i].force.x += fx[k];
+        load[i].force.y += fy[k];
+        load[i].torque += torque_i[k];
+        if (j < row_end) {
+            load[j].force.x -= fx[k];
+            load[j].force.y -= fy[k];
+            load[j].torque += torque_j[k];
+        } else {  // another block's disk, or a wall grain
+            spill[n_spilled++] = {-fx[k], -fy[k], torque_j[k], j};
+        }
         if (overlap[k] > max_overlap) {  // rows ascend: the first maximum has the least i
             max_overlap = overlap[k];
             max_overlap_disk = i;
@@ -607,8 +617,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     double* spring_of = list.pair_spring.data();
     const Vec2* position = d.position.data();
     const double* radius = d.radius.data();
-    Vec2* force = d.force.data();
-    double* torque = d.torque.data();
+    Load* load = d.load.data();
     // Springs of contacts that opened: the dense screening clears them itself (it reads and
     // writes every pair's spring); the sparse one leaves them, and the block clears those of
     // spring_pairs, the last evaluation's contacts, that do not touch now.
@@ -643,13 +652,10 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
             __builtin_prefetch(radius + prefetched, 0, 3);
             __builtin_prefetch(d.angular_velocity.data() + prefetched, 0, 3);
             __builtin_prefetch(d.inv_mass.data() + prefetched, 0, 3);
-            // Forces are prefetched for writing only inside the block: a write prefetch of the
+            // Loads are prefetched for writing only inside the block: a write prefetch of the
             // next block's lines would pull them away from the thread that owns them.
-            if (prefetched < range.row_end) {
-                __builtin_prefetch(force + prefetched, 1, 3);
-                __builtin_prefetch(force + prefetched + 4, 1, 3);
-                __builtin_prefetch(torque + prefetched, 1, 3);
-            }
+            if (prefetched < range.row_end)
+                for (std::uint32_t l = 0; l < 8; l += 2) __builtin_prefetch(load + prefetched + l, 1, 3);
         }
         const double* contact_distance = list.pair_contact_distance.data();
         std::size_t m = 0;
@@ -690,7 +696,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
             for (std::size_t k = 0; k < m; ++k)
                 blk.next_spring_pairs[noted + k] = static_cast<std::uint32_t>(c0 + work.touching[k]);
         }
-        scatter_contacts(m, range.row_end, spring_of + c0, force, torque, work, blk);
+        scatter_contacts(m, range.row_end, spring_of + c0, load, work, blk);
         blk.n_contacts += m;
     }
     if (!compact) std::swap(blk.spring_pairs, blk.next_spring_pairs);
@@ -737,19 +743,18 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 void ContactChunk::size_for(std::size_t n) {
     for (auto* v : {&touching, &disk_i, &disk_j}) v->resize(n);
     chunk_spills.resize(n);
-    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring, &torque_i, &torque_j})
-        v->resize(n);
+    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring}) v->resize(n);
 #if defined(GRAINDRAG_AVX512_CONTACTS)
-    force_xy.resize(2 * n);
+    contact_load.resize(4 * n);
 #else
-    for (auto* v : {&dvx, &dvy, &fx, &fy, &overlap}) v->resize(n);  // contact_kernel needs none
+    for (auto* v : {&dvx, &dvy, &fx, &fy, &torque_i, &torque_j, &overlap}) v->resize(n);  // contact_kernel needs none
 #endif
 }
 
 std::size_t ContactChunk::memory_bytes() const {
     return heap_bytes(touching) + heap_bytes(disk_i) + heap_bytes(disk_j) + heap_bytes(contact_dx) +
            heap_bytes(contact_dy) + heap_bytes(contact_dist2) + heap_bytes(spring) + heap_bytes(dvx) +
-           heap_bytes(dvy) + heap_bytes(fx) + heap_bytes(fy) + heap_bytes(force_xy) + heap_bytes(torque_i) +
+           heap_bytes(dvy) + heap_bytes(fx) + heap_bytes(fy) + heap_bytes(contact_load) + heap_bytes(torque_i) +
            heap_bytes(torque_j) + heap_bytes(overlap) + heap_bytes(chunk_spills);
 }
 
@@ -800,8 +805,7 @@ void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& 
 }
 
 void clear_fixed_forces(Disks& disks) {
-    std::fill(disks.force.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile), disks.force.end(), Vec2{});
-    std::fill(disks.torque.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile), disks.torque.end(), 0.0);
+    std::fill(disks.load.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile), disks.load.end(), Load{});
 }
 
 namespace {
@@ -872,12 +876,21 @@ ForceStats compute_forces(const EngineParams& params, const geometry::Box& box, 
     if (mobile_forces_cleared) {
         clear_fixed_forces(disks);  // a few hundred wall grains: no barrier for them
     } else {
-        std::fill(disks.force.begin(), disks.force.end(), Vec2{});
-        std::fill(disks.torque.begin(), disks.torque.end(), 0.0);
+        std::fill(disks.load.begin(), disks.load.end(), Load{});
     }
     run_in_team(disks.size(), [&] { disk_forces_of_team(params, box, disks, intruder, list, scratch); });
     return finish_forces(disks, intruder, list, scratch);
 }
+
+namespace {
+
+/// A spilled force and torque added to its disk (the scatter's additions, in the same order).
+inline void add_spill(Load& load, const SpilledForce& s) {
+    load.force += Vec2{s.force_x, s.force_y};
+    load.torque += s.torque;
+}
+
+}  // namespace
 
 ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborList& list,
                          const ForceScratch& scratch) {
@@ -891,12 +904,9 @@ ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborL
         for (std::size_t k = 0; k < n_spilled; ++k) {
             if (k + prefetch_distance < n_spilled) {
                 const std::uint32_t ahead = blk.spilled[k + prefetch_distance].disk;
-                __builtin_prefetch(disks.force.data() + ahead, 1, 3);
-                __builtin_prefetch(disks.torque.data() + ahead, 1, 3);
+                __builtin_prefetch(disks.load.data() + ahead, 1, 3);
             }
-            const SpilledForce& s = blk.spilled[k];
-            disks.force[s.disk] += Vec2{s.force_x, s.force_y};
-            disks.torque[s.disk] += s.torque;
+            add_spill(disks.load[blk.spilled[k].disk], blk.spilled[k]);
         }
         global_max.offer(blk.max_overlap, blk.max_overlap_disk);
         stats.n_contacts += blk.n_contacts;
@@ -904,8 +914,9 @@ ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborL
 
     if (intruder.present) {  // after the spills, in candidate order
         for (std::size_t k = 0; k < list.intruder_candidates.size(); ++k) {
-            disks.force[list.intruder_candidates[k]] += scratch.intruder_force[k];
-            disks.torque[list.intruder_candidates[k]] += scratch.intruder_torque[k];
+            Load& l = disks.load[list.intruder_candidates[k]];
+            l.force += scratch.intruder_force[k];
+            l.torque += scratch.intruder_torque[k];
         }
     }
     global_max.offer(scratch.intruder_max_overlap, scratch.intruder_max_overlap_disk);
@@ -921,17 +932,15 @@ void finish_forces_of_rows(Disks& disks, const Intruder& intruder, const Neighbo
     // same spills in the same order, then its intruder force.
     for (const ForceBlock& blk : scratch.blocks)
         for (const SpilledForce& s : blk.spilled)
-            if (s.disk >= first && s.disk < last) {
-                disks.force[s.disk] += Vec2{s.force_x, s.force_y};
-                disks.torque[s.disk] += s.torque;
-            }
+            if (s.disk >= first && s.disk < last) add_spill(disks.load[s.disk], s);
     if (!intruder.present) return;
     const std::vector<std::uint32_t>& candidates = list.intruder_candidates;
     const auto k0 = static_cast<std::size_t>(
         std::lower_bound(candidates.begin(), candidates.end(), first) - candidates.begin());
     for (std::size_t k = k0; k < candidates.size() && candidates[k] < last; ++k) {
-        disks.force[candidates[k]] += scratch.intruder_force[k];
-        disks.torque[candidates[k]] += scratch.intruder_torque[k];
+        Load& l = disks.load[candidates[k]];
+        l.force += scratch.intruder_force[k];
+        l.torque += scratch.intruder_torque[k];
     }
 }
 

@@ -31,10 +31,10 @@ struct BlockRange {
 /// A force on a disk outside the block that found it (see compute_forces), applied after
 /// the blocks in the order it was found.
 struct SpilledForce {
-    std::uint32_t disk = 0;
     double force_x = 0.0;  ///< [k_n d]
     double force_y = 0.0;
     double torque = 0.0;   ///< [k_n d²]
+    std::uint32_t disk = 0;
 };
 
 /// One thread's work space for the chunk of pairs in hand, reused by every block it runs and
@@ -50,8 +50,8 @@ struct alignas(64) ContactChunk {
     std::vector<double> spring;                 ///< ξ before, then after this step      [d]
     std::vector<double> dvx, dvy;               ///< v_i − v_j (portable build only)     [d/τ]
     std::vector<double> fx, fy;                 ///< force on i (portable build)      [k_n d]
-    std::vector<double> force_xy;               ///< the same as (F_x, F_y) pairs (AVX-512)
-    std::vector<double> torque_i, torque_j;     ///<                                 [k_n d²]
+    std::vector<double> torque_i, torque_j;     ///< (portable build)              [k_n d²]
+    std::vector<double> contact_load;           ///< (F_x, F_y, T_i, T_j) per contact (AVX-512)
     std::vector<double> overlap;                ///< (portable build)                   [d]
     double max_overlap = 0.0;                   ///< the chunk's largest (AVX-512 kernel)   [d]
     std::int64_t max_overlap_contact = -1;      ///< its first contact k, or −1

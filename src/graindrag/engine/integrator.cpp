@@ -30,17 +30,17 @@ void kick_disks(Disks& disks, double h, double mu_b_g) {
     if (!disks.external_force.empty()) {  // optional load: added before the friction update
 #pragma omp parallel for schedule(static) if (disks.size() >= min_disks_for_threads)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
-            const Vec2 trial = disks.velocity[i] + (h * disks.inv_mass[i]) * (disks.force[i] + disks.external_force[i]);
+            const Vec2 trial = disks.velocity[i] + (h * disks.inv_mass[i]) * (disks.load[i].force + disks.external_force[i]);
             disks.velocity[i] = contact::apply_basal_friction(trial, mu_b_g, h);
-            disks.angular_velocity[i] += h * disks.inv_inertia[i] * (disks.torque[i] + disks.external_torque[i]);
+            disks.angular_velocity[i] += h * disks.inv_inertia[i] * (disks.load[i].torque + disks.external_torque[i]);
         }
         return;
     }
 #pragma omp parallel for schedule(static) if (disks.size() >= min_disks_for_threads)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const Vec2 trial = disks.velocity[i] + (h * disks.inv_mass[i]) * disks.force[i];
+        const Vec2 trial = disks.velocity[i] + (h * disks.inv_mass[i]) * disks.load[i].force;
         disks.velocity[i] = contact::apply_basal_friction(trial, mu_b_g, h);
-        disks.angular_velocity[i] += h * disks.inv_inertia[i] * disks.torque[i];
+        disks.angular_velocity[i] += h * disks.inv_inertia[i] * disks.load[i].torque;
     }
 }
 
@@ -72,7 +72,7 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
                         double h, double mu_b_g, double dt, Vec2* __restrict position,
                         Vec2* __restrict velocity, double* __restrict angle,
                         double* __restrict omega, int* __restrict image_x,
-                        Vec2* __restrict force, double* __restrict torque,
+                        Load* __restrict load,
                         const double* __restrict inv_mass, const double* __restrict inv_inertia,
                         const Vec2* __restrict reference) {
     // max of |Δr|² ≥ 0 taken on the bit patterns: for non-negative doubles integer order is
@@ -82,13 +82,13 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
         Vec2 v = velocity[i];
         double w = omega[i];
         for (int kick = 0; kick < Kicks; ++kick) {
-            v = v + (h * inv_mass[i]) * force[i];
+            v = v + (h * inv_mass[i]) * load[i].force;
             if constexpr (Friction) v = contact::apply_basal_friction(v, mu_b_g, h);
-            w = w + h * inv_inertia[i] * torque[i];
+            w = w + h * inv_inertia[i] * load[i].torque;
         }
-        force[i].x = 0.0;  // used up: the force pass adds this step's contacts to zero
-        force[i].y = 0.0;
-        torque[i] = 0.0;
+        load[i].force.x = 0.0;  // used up: the force pass adds this step's contacts to zero
+        load[i].force.y = 0.0;
+        load[i].torque = 0.0;
         velocity[i].x = v.x;  // component stores: GCC 12 does not vectorise struct stores
         velocity[i].y = v.y;
         omega[i] = w;
@@ -119,7 +119,7 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
                                double h, double mu_b_g, double dt, double* __restrict position,
                                double* __restrict velocity, double* __restrict angle,
                                double* __restrict omega, int* __restrict image_x,
-                               double* __restrict force, double* __restrict torque,
+                               double* __restrict load,
                                const double* __restrict inv_mass,
                                const double* __restrict inv_inertia,
                                const double* __restrict reference, std::ptrdiff_t& done) {
@@ -142,6 +142,10 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     const __m512i lo_of = _mm512_setr_epi64(0, 0, 1, 1, 2, 2, 3, 3);
     const __m512i hi_of = _mm512_setr_epi64(4, 4, 5, 5, 6, 6, 7, 7);
     const __m512i even_lanes = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);  // disk k's x lane
+    // Lanes of two zmm of loads (disks 0, 1 and 2, 3, or 4, 5 and 6, 7): the four forces, and
+    // the four torques (repeated, so that either half of the result may be kept).
+    const __m512i force_lanes = _mm512_setr_epi64(0, 1, 4, 5, 8, 9, 12, 13);
+    const __m512i torque_lanes = _mm512_setr_epi64(2, 6, 10, 14, 2, 6, 10, 14);
     // Sum of a disk's two lanes in both of them: x*x + y*y for the x lane, y*y + x*x (equal).
     const auto pair_sum = [](__m512d a) { return _mm512_add_pd(a, _mm512_permute_pd(a, 0x55)); };
     __m512i max_bits = _mm512_setzero_si512();
@@ -149,12 +153,18 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     for (; i + 8 <= end; i += 8) {
         const __m512d hm = _mm512_mul_pd(vh, _mm512_loadu_pd(inv_mass + i));  // h/m_i
         const __m512d hm_lo = _mm512_permutexvar_pd(lo_of, hm), hm_hi = _mm512_permutexvar_pd(hi_of, hm);
-        const __m512d hi_torque = _mm512_mul_pd(_mm512_mul_pd(vh, _mm512_loadu_pd(inv_inertia + i)),
-                                                _mm512_loadu_pd(torque + i));
+        // The eight disks' loads (F_x, F_y, T, 0), two per zmm, into (F_x, F_y) of disks 0–3
+        // and 4–7 and the eight torques.
+        double* l_at = load + 4 * i;
+        const __m512d l01 = _mm512_loadu_pd(l_at), l23 = _mm512_loadu_pd(l_at + 8);
+        const __m512d l45 = _mm512_loadu_pd(l_at + 16), l67 = _mm512_loadu_pd(l_at + 24);
+        const __m512d f_lo = _mm512_permutex2var_pd(l01, force_lanes, l23);
+        const __m512d f_hi = _mm512_permutex2var_pd(l45, force_lanes, l67);
+        const __m512d torque = _mm512_mask_blend_pd(0xf0, _mm512_permutex2var_pd(l01, torque_lanes, l23),
+                                                    _mm512_permutex2var_pd(l45, torque_lanes, l67));
+        const __m512d hi_torque = _mm512_mul_pd(_mm512_mul_pd(vh, _mm512_loadu_pd(inv_inertia + i)), torque);
         double* v_at = velocity + 2 * i;
-        double* f_at = force + 2 * i;
         double* r_at = position + 2 * i;
-        const __m512d f_lo = _mm512_loadu_pd(f_at), f_hi = _mm512_loadu_pd(f_at + 8);
         __m512d v_lo = _mm512_loadu_pd(v_at), v_hi = _mm512_loadu_pd(v_at + 8);
         __m512d w = _mm512_loadu_pd(omega + i);
         for (int kick = 0; kick < Kicks; ++kick) {
@@ -181,9 +191,10 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
         _mm512_storeu_pd(v_at, v_lo);
         _mm512_storeu_pd(v_at + 8, v_hi);
         _mm512_storeu_pd(omega + i, w);
-        _mm512_storeu_pd(f_at, zero);
-        _mm512_storeu_pd(f_at + 8, zero);
-        _mm512_storeu_pd(torque + i, zero);
+        _mm512_storeu_pd(l_at, zero);
+        _mm512_storeu_pd(l_at + 8, zero);
+        _mm512_storeu_pd(l_at + 16, zero);
+        _mm512_storeu_pd(l_at + 24, zero);
         _mm512_storeu_pd(angle + i, _mm512_add_pd(_mm512_loadu_pd(angle + i), _mm512_mul_pd(vdt, w)));
         // Drift and wrap (Box::wrap_once: r ≥ L/2 → r − L, r < −L/2 → r + L).
         __mmask16 up = 0, down = 0;  // x lanes are the even bits
@@ -268,7 +279,7 @@ double kick_drift_rows(const geometry::Box& box, Disks& disks, std::size_t first
         max_bits = vector_range(begin, end, box, h, mu_b_g, dt, &disks.position.data()->x,
                                 &disks.velocity.data()->x, disks.angle.data(),
                                 disks.angular_velocity.data(), disks.image_x.data(),
-                                &disks.force.data()->x, disks.torque.data(), disks.inv_mass.data(),
+                                &disks.load.data()->force.x, disks.inv_mass.data(),
                                 disks.inv_inertia.data(), reference ? &reference->x : nullptr, done);
         begin = done;  // the scalar loop below takes the remaining < 8 disks
     }
@@ -279,7 +290,7 @@ double kick_drift_rows(const geometry::Box& box, Disks& disks, std::size_t first
     const double tail = range(begin, end, box, h, mu_b_g, dt, disks.position.data(),
                               disks.velocity.data(), disks.angle.data(),
                               disks.angular_velocity.data(), disks.image_x.data(),
-                              disks.force.data(), disks.torque.data(), disks.inv_mass.data(),
+                              disks.load.data(), disks.inv_mass.data(),
                               disks.inv_inertia.data(), reference);
     return std::bit_cast<double>(std::max(max_bits, std::bit_cast<std::int64_t>(tail)));
 }
@@ -315,8 +326,7 @@ double kick_drift_disks(const geometry::Box& box, Disks& disks, double h, double
     if (!kick_drift_has_team_path(disks, reference)) {  // rare paths
         if (closing_kick_first) kick_disks(disks, h, mu_b_g);
         kick_disks(disks, h, mu_b_g);
-        std::fill_n(disks.force.begin(), disks.n_mobile, Vec2{});
-        std::fill_n(disks.torque.begin(), disks.n_mobile, 0.0);
+        std::fill_n(disks.load.begin(), disks.n_mobile, Load{});
         return drift_disks(box, disks, dt, reference);
     }
     double max_d2 = 0.0;  // an exact max: the same for any thread count

@@ -41,14 +41,14 @@ std::size_t relax_overlaps(const geometry::Box& box, Disks& disks, const Intrude
         // Serial sums in index order keep the preparation independent of the thread count.
         double power = 0.0, v2 = 0.0, f2 = 0.0;
         for (std::size_t i = 0; i < work.n_mobile; ++i) {
-            power += dot(work.force[i], work.velocity[i]);
+            power += dot(work.load[i].force, work.velocity[i]);
             v2 += norm2(work.velocity[i]);
-            f2 += norm2(work.force[i]);
+            f2 += norm2(work.load[i].force);
         }
         if (power > 0.0) {
             const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
             for (std::size_t i = 0; i < work.n_mobile; ++i)
-                work.velocity[i] = (1.0 - alpha) * work.velocity[i] + mix * work.force[i];
+                work.velocity[i] = (1.0 - alpha) * work.velocity[i] + mix * work.load[i].force;
             if (++n_positive > 5) {
                 dt = std::min(1.1 * dt, dt_max);
                 alpha *= 0.99;
@@ -60,7 +60,7 @@ std::size_t relax_overlaps(const geometry::Box& box, Disks& disks, const Intrude
             n_positive = 0;
         }
         for (std::size_t i = 0; i < work.n_mobile; ++i) {
-            work.velocity[i] += dt * work.force[i];
+            work.velocity[i] += dt * work.load[i].force;
             // Cap the step at 0.1 d so that no grain can tunnel into the intruder.
             const double step = dt * norm(work.velocity[i]);
             if (step > 0.1) work.velocity[i] *= 0.1 / step;

@@ -21,7 +21,7 @@ struct State {
     std::uint64_t step = 0;
     double time = 0.0;                  ///< [τ]
     std::vector<SpringRecord> springs;  ///< contact history, sorted by (i, j)
-    bool forces_valid = false;          ///< disks.force/torque and intruder forces are current
+    bool forces_valid = false;          ///< disks.load and the intruder forces are current
 };
 
 }  // namespace graindrag::engine

@@ -30,6 +30,17 @@ public:
         value(static_cast<std::uint64_t>(v.size()));
         os_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
     }
+    /// The disks' loads as the format has them: the forces, then the torques.
+    void loads(const std::vector<engine::Load>& loads) {
+        std::vector<Vec2> force(loads.size());
+        std::vector<double> torque(loads.size());
+        for (std::size_t i = 0; i < loads.size(); ++i) {
+            force[i] = loads[i].force;
+            torque[i] = loads[i].torque;
+        }
+        vector(force);
+        vector(torque);
+    }
 
 private:
     std::ofstream& os_;
@@ -52,6 +63,17 @@ public:
         is_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
         if (!is_) throw IoError(fmt::format("{}: checkpoint is truncated", path_));
     }
+    void loads(std::vector<engine::Load>& loads) {
+        std::vector<Vec2> force;
+        std::vector<double> torque;
+        vector(force);
+        vector(torque);
+        if (force.size() != torque.size())
+            throw IoError(fmt::format("{}: checkpoint is corrupt ({} forces, {} torques)", path_,
+                                      force.size(), torque.size()));
+        loads.resize(force.size());
+        for (std::size_t i = 0; i < loads.size(); ++i) loads[i] = {force[i], torque[i]};
+    }
 
 private:
     std::ifstream& is_;
@@ -72,8 +94,7 @@ void fields(Io& io, S& s) {
     io.vector(d.velocity);
     io.vector(d.angle);
     io.vector(d.angular_velocity);
-    io.vector(d.force);
-    io.vector(d.torque);
+    io.loads(d.load);
     io.vector(d.radius);
     io.vector(d.inv_mass);
     io.vector(d.inv_inertia);

@@ -2,9 +2,11 @@
 // Newton's third law, torque balance and the instability torque for every contact type.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 
 #include "../../support/two_body.hpp"
+#include "graindrag/contact/contact_force.hpp"
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/forces.hpp"
 #include "graindrag/engine/integrator.hpp"
@@ -79,13 +81,68 @@ TEST(Forces, NewtonThirdLawAndTorqueBalanceForEveryContactType) {
         Vec2 total = s.intruder.contact_force;
         double angular = cross(s.intruder.position, s.intruder.contact_force) + s.intruder.contact_torque;
         for (std::size_t i = 0; i < s.disks.size(); ++i) {
-            total += s.disks.force[i];
-            angular += cross(s.disks.position[i], s.disks.force[i]) + s.disks.torque[i];
+            total += s.disks.load[i].force;
+            angular += cross(s.disks.position[i], s.disks.load[i].force) + s.disks.load[i].torque;
         }
         EXPECT_NEAR(total.x, 0.0, 1e-12);
         EXPECT_NEAR(total.y, 0.0, 1e-12);
         EXPECT_NEAR(angular, 0.0, 1e-11);
-        EXPECT_NE(s.disks.force[s.disks.size() - 1].y, 0.0) << "the fixed grain must be in contact";
+        EXPECT_NE(s.disks.load[s.disks.size() - 1].force.y, 0.0) << "the fixed grain must be in contact";
+    }
+}
+
+// Each disk's load record is the sum of its contacts, every contact computed on its own with
+// the scalar law (paper Eqs. 2–3; F on i, −F on j, τ = −a F_t at the overlap's middle), for
+// both damping models, and the record's padding stays +0: the vector scatter adds a contact to
+// each disk as one (F_x, F_y, τ, 0) record, the spills (the wall grain) through another path.
+TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
+    for (const auto damping : {contact::DampingModel::constant, contact::DampingModel::reduced_mass}) {
+        State s = cluster(4);
+        s.intruder.present = false;  // disk–disk and disk–wall contacts only
+        auto params = support::paper_params();
+        params.contact.damping = damping;
+        NeighborList list;
+        list.build(s.box, s.disks, s.intruder, 0.3);
+        Rng rng(11);
+        for (auto& xi : list.pair_spring) xi = rng.uniform(-0.02, 0.02);  // some stick, some slide
+        const std::vector<double> springs = list.pair_spring;
+        ForceScratch scratch;
+        const auto stats = compute_forces(params, s.box, s.disks, s.intruder, list, scratch);
+        ASSERT_GT(stats.n_contacts, 50u);
+
+        std::vector<Load> expected(s.disks.size());
+        const Disks& d = s.disks;
+        for (std::size_t p = 0; p < list.pairs.size(); ++p) {
+            const auto [i, j] = list.pairs[p];
+            const Vec2 r_ij = s.box.minimum_image(d.position[i], d.position[j]);
+            const double dist = norm(r_ij);
+            const double overlap = d.radius[i] + d.radius[j] - dist;
+            if (overlap <= 0.0) continue;
+            const Vec2 n = (1.0 / dist) * r_ij, t = perp(n);
+            const double a_i = d.radius[i] - 0.5 * overlap, a_j = d.radius[j] - 0.5 * overlap;
+            const Vec2 v_ij = d.velocity[i] - d.velocity[j];
+            const contact::ContactKinematics kin{
+                overlap, dot(v_ij, n),
+                dot(v_ij, t) - (a_i * d.angular_velocity[i] + a_j * d.angular_velocity[j])};
+            const double m_r = damping == contact::DampingModel::reduced_mass
+                                   ? contact::reduced_mass_from_inverse(d.inv_mass[i], d.inv_mass[j])
+                                   : 0.5;
+            const auto f = contact::contact_force(contact::pair_coefficients(params.contact, m_r), kin,
+                                                  springs[p], params.dt);
+            const Vec2 force = f.normal * n + f.tangential * t;
+            expected[i].force += force;
+            expected[j].force -= force;
+            expected[i].torque += -a_i * f.tangential;
+            expected[j].torque += -a_j * f.tangential;
+        }
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            const Load& got = d.load[i];
+            EXPECT_NEAR(got.force.x, expected[i].force.x, 1e-14) << "disk " << i;
+            EXPECT_NEAR(got.force.y, expected[i].force.y, 1e-14) << "disk " << i;
+            EXPECT_NEAR(got.torque, expected[i].torque, 1e-14) << "disk " << i;
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(got.unused), 0u) << "disk " << i;
+        }
+        EXPECT_NE(d.load.back().force, Vec2{}) << "the wall grain must be in contact";
     }
 }
 
@@ -175,8 +232,8 @@ TEST(Forces, ResultDoesNotDependOnChunkAlignment) {
         ForceScratch scratch_b;
         compute_forces(params, b.box, b.disks, b.intruder, list_b, scratch_b);
         for (std::size_t i = 0; i < a.disks.size(); ++i) {
-            ASSERT_EQ(a.disks.force[i], b.disks.force[i]) << "disk " << i << ", shift " << extra;
-            ASSERT_EQ(a.disks.torque[i], b.disks.torque[i]) << "disk " << i << ", shift " << extra;
+            ASSERT_EQ(a.disks.load[i].force, b.disks.load[i].force) << "disk " << i << ", shift " << extra;
+            ASSERT_EQ(a.disks.load[i].torque, b.disks.load[i].torque) << "disk " << i << ", shift " << extra;
         }
     }
 }
@@ -240,8 +297,8 @@ TEST(Forces, BothScreeningPathsGiveTheSameResult) {
             EXPECT_EQ(stats[0].max_overlap_disk, at);
         }
         for (std::size_t i = 0; i < start.disks.size(); ++i) {
-            ASSERT_EQ(after[0].disks.force[i], after[1].disks.force[i]) << "disk " << i;
-            ASSERT_EQ(after[0].disks.torque[i], after[1].disks.torque[i]) << "disk " << i;
+            ASSERT_EQ(after[0].disks.load[i].force, after[1].disks.load[i].force) << "disk " << i;
+            ASSERT_EQ(after[0].disks.load[i].torque, after[1].disks.load[i].torque) << "disk " << i;
         }
         ASSERT_EQ(springs[0].size(), springs[1].size());
         for (std::size_t k = 0; k < springs[0].size(); ++k)

@@ -31,8 +31,8 @@ Disks random_disks(std::size_t n, const geometry::Box& box, std::uint64_t seed) 
         d.add(r, rng.uniform() < 0.5 ? 1.0 : 1.4, false,
               {rng.uniform(-speed, speed), rng.uniform(-speed, speed)}, rng.uniform(-0.2, 0.2));
         const double load = slow ? 1e-4 : 0.3;
-        d.force[i] = {rng.uniform(-load, load), rng.uniform(-load, load)};
-        d.torque[i] = rng.uniform(-0.1, 0.1);
+        d.load[i].force = {rng.uniform(-load, load), rng.uniform(-load, load)};
+        d.load[i].torque = rng.uniform(-0.1, 0.1);
     }
     d.add({0.0, 0.0}, 1.0, true);
     d.add({1.0, 0.0}, 1.4, true);
@@ -75,12 +75,12 @@ TEST(KickDrift, FusedEqualsSeparateKicksAndDrift) {
                     expect_same_disks(fused, separate);
                     EXPECT_EQ(std::bit_cast<std::uint64_t>(max_fused), std::bit_cast<std::uint64_t>(max_separate));
                     for (std::size_t i = 0; i < n; ++i) {
-                        EXPECT_EQ(fused.force[i], Vec2{}) << i;
-                        EXPECT_EQ(fused.torque[i], 0.0) << i;
+                        EXPECT_EQ(fused.load[i].force, Vec2{}) << i;
+                        EXPECT_EQ(fused.load[i].torque, 0.0) << i;
                         wraps += fused.image_x[i] != 0;
                         stopped += fused.velocity[i] == Vec2{};
                     }
-                    EXPECT_EQ(fused.force[n], separate.force[n]);  // fixed grains untouched
+                    EXPECT_EQ(fused.load[n].force, separate.load[n].force);  // fixed grains untouched
                 }
             }
         }
