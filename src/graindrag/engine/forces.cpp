@@ -517,9 +517,10 @@ std::size_t pad_contacts(std::size_t m, ContactChunk& work) {
 /// disk j when j < row_end, else onto the block's spill list; the new springs back into the
 /// list; the block's largest overlap. Disk i gets its row's forces by plain read-modify-write:
 /// a register accumulator per row needs a branch on "new row" that mispredicts, rows holding
-/// about one contact each. With AVX-512 each disk's (F, T) is one 256-bit add under a mask
-/// (Load's fourth lane stays 0), the same additions as the scalar ones. Restrict pointers so
-/// that the chunk arrays' addresses stay in registers across the stores to the loads.
+/// about one contact each. With AVX-512 each disk's (F, T) is one 256-bit read-modify-write of
+/// its Load (the fourth lane adds +0 and stays 0), the same additions as the scalar ones.
+/// Restrict pointers so that the chunk arrays' addresses stay in registers across the stores
+/// to the loads.
 void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict chunk_springs,
                       Load* __restrict load, ContactChunk& work, ForceBlock& blk) {
     const std::uint32_t* __restrict touching = work.touching.data();
