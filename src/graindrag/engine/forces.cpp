@@ -354,8 +354,9 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const double* __restrict dist2_in = work.contact_dist2.data();
     double* __restrict spring = work.spring.data();
     double* __restrict contact_load = work.contact_load.data();
-    // Interleaving four vectors of eight into eight records (a, b, c, e): a and b pairwise
-    // (lanes 0–3 or 4–7), then two such pairs into two records per zmm.
+    // Four vectors of eight contacts (F_x, F_y, τ_i, τ_j) into eight records: (F_x, F_y) and
+    // (τ_i, τ_j) interleaved for contacts 0–3 or 4–7 (pairs_*), then the two interleavings
+    // merged into two records per zmm (records_*).
     const __m512i pairs_first = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
     const __m512i pairs_second = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
     const __m512i records_first = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
