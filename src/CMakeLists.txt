@@ -28,6 +28,31 @@ add_library(graindrag::engine ALIAS graindrag_engine)
 # The kicks must round the same in kick_disks and in the fused kick-drift (Simulation::run(n) ==
 # n × step(), bit for bit): no fused multiply-adds chosen differently per loop by the compiler.
 set_source_files_properties(graindrag/engine/integrator.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# Without AVX-512 (a portable build, or a CPU without it) the contact law is a plain loop
+# (contact_law in forces.cpp) that GCC vectorises only if it may compute a division or an
+# addition whose result a select then drops: it sinks the Coulomb cap's spring reset into a
+# branch, and -ftrapping-math keeps the branch. graindrag never unmasks FP exceptions, and every
+# value still rounds as IEEE 754 says. +39% (disk-only) and +23% (paper's bed) with
+# -march=x86-64-v3 (AVX2), +16% and +12% in the portable build (docs/performance.md, session 8).
+# The AVX-512 build keeps
+# the default: its kernels are intrinsics, and the flag would change how GCC fuses the scalar
+# intruder contacts' multiply-adds, i.e. the last bits of the paper's trajectories.
+include(CheckCXXSourceCompiles)
+unset(GRAINDRAG_AVX512_KERNELS CACHE)  # checked anew at every configure: it follows GRAINDRAG_NATIVE
+if(GRAINDRAG_NATIVE)
+  set(CMAKE_REQUIRED_FLAGS "-march=native")
+else()
+  set(CMAKE_REQUIRED_FLAGS "")
+endif()
+check_cxx_source_compiles("
+#if !defined(__AVX512F__) || !defined(__AVX512VL__)
+#error no AVX-512 contact kernels
+#endif
+int main() { return 0; }" GRAINDRAG_AVX512_KERNELS)
+unset(CMAKE_REQUIRED_FLAGS)
+if(NOT GRAINDRAG_AVX512_KERNELS)
+  set_source_files_properties(graindrag/engine/forces.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+endif()
 target_link_libraries(graindrag_engine PUBLIC graindrag::contact PRIVATE fmt::fmt)
 
 add_library(graindrag_io STATIC
