@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <limits>
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
 #endif
 // GCC 12 warns "(may be) used uninitialized" inside its own AVX-512 headers (the undefined
@@ -239,6 +239,119 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     done = i;
     return _mm512_reduce_max_epi64(max_bits);
 }
+#elif defined(__AVX2__)
+/// kick_drift_avx512 for CPUs with AVX2 but not AVX-512 (most of those without it), four disks
+/// per iteration: a ymm holds two disks' (x, y). The same operations in the same order as the
+/// scalar loop, never fused (this file is built with -ffp-contract=off), so the result is the
+/// scalar one bit for bit; the selects are written as the scalar code's arithmetic (r − L·shift,
+/// keep · v) so that no sign of zero differs. GCC vectorises the scalar loop only in part.
+template <int Kicks, bool Friction, bool Speed = false>
+std::int64_t kick_drift_avx2(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry::Box box,
+                             double h, double mu_b_g, double dt, double* __restrict position,
+                             double* __restrict velocity, double* __restrict angle,
+                             double* __restrict omega, int* __restrict image_x,
+                             double* __restrict load, const double* __restrict inv_mass,
+                             const double* __restrict inv_inertia,
+                             const double* __restrict reference, std::ptrdiff_t& done) {
+    const __m256d vh = _mm256_set1_pd(h), vdt = _mm256_set1_pd(dt), zero = _mm256_setzero_pd();
+    const __m256d dv = _mm256_set1_pd(mu_b_g * h), one = _mm256_set1_pd(1.0);
+    // As in kick_drift_avx512: |v|² below this ⇒ the grain sticks, no square root needed.
+    const __m256d sticks_below = _mm256_set1_pd((mu_b_g * h) * (mu_b_g * h) * (1.0 - 0x1p-50));
+    const double inf = std::numeric_limits<double>::infinity();
+    const double hy = box.periodic_y ? 0.5 * box.length_y : inf;
+    const __m256d length = _mm256_setr_pd(box.length_x, box.length_y, box.length_x, box.length_y);
+    const __m256d minus_length = _mm256_sub_pd(zero, length);
+    const __m256d half = _mm256_setr_pd(0.5 * box.length_x, hy, 0.5 * box.length_x, hy);
+    const __m256d minus_half = _mm256_sub_pd(zero, half);
+    // Sum of a disk's two lanes in both of them (x*x + y*y, and y*y + x*x: equal).
+    const auto pair_sum = [](__m256d a) { return _mm256_add_pd(a, _mm256_permute_pd(a, 0b0101)); };
+    // r − L·(shift): r − L, r − (−L) = r + L or r − 0, as Box::wrap_once and minimum_image do.
+    const auto shifted = [&](__m256d r, __m256d up, __m256d down) {
+        return _mm256_sub_pd(r, _mm256_or_pd(_mm256_and_pd(up, length), _mm256_and_pd(down, minus_length)));
+    };
+    const auto max_bits_of = [](__m256i a, __m256i b) {
+        return _mm256_blendv_epi8(a, b, _mm256_cmpgt_epi64(b, a));
+    };
+    __m256i max_bits = _mm256_setzero_si256();
+    std::ptrdiff_t i = begin;
+    for (; i + 4 <= end; i += 4) {
+        const __m256d hm = _mm256_mul_pd(vh, _mm256_loadu_pd(inv_mass + i));  // h/m_i
+        const __m256d hm_lo = _mm256_permute4x64_pd(hm, 0b01010000);          // disks 0, 0, 1, 1
+        const __m256d hm_hi = _mm256_permute4x64_pd(hm, 0b11111010);          // disks 2, 2, 3, 3
+        // The four loads (F_x, F_y, T, 0): the forces of disks 0–1 and 2–3, and the torques.
+        double* l_at = load + 4 * i;
+        const __m256d l0 = _mm256_load_pd(l_at), l1 = _mm256_load_pd(l_at + 4);
+        const __m256d l2 = _mm256_load_pd(l_at + 8), l3 = _mm256_load_pd(l_at + 12);
+        const __m256d f_lo = _mm256_permute2f128_pd(l0, l1, 0x20);
+        const __m256d f_hi = _mm256_permute2f128_pd(l2, l3, 0x20);
+        const __m256d torque = _mm256_permute4x64_pd(  // (T0, T2, T1, T3) → (T0, T1, T2, T3)
+            _mm256_unpacklo_pd(_mm256_permute2f128_pd(l0, l1, 0x31), _mm256_permute2f128_pd(l2, l3, 0x31)),
+            0b11011000);
+        const __m256d hi_torque = _mm256_mul_pd(_mm256_mul_pd(vh, _mm256_loadu_pd(inv_inertia + i)), torque);
+        double* v_at = velocity + 2 * i;
+        double* r_at = position + 2 * i;
+        __m256d v_lo = _mm256_loadu_pd(v_at), v_hi = _mm256_loadu_pd(v_at + 4);
+        __m256d w = _mm256_loadu_pd(omega + i);
+        for (int kick = 0; kick < Kicks; ++kick) {
+            v_lo = _mm256_add_pd(v_lo, _mm256_mul_pd(hm_lo, f_lo));
+            v_hi = _mm256_add_pd(v_hi, _mm256_mul_pd(hm_hi, f_hi));
+            if constexpr (Friction) {  // contact::apply_basal_friction for the four disks
+                const __m256d speed2 = _mm256_permute4x64_pd(  // (s0, s2, s1, s3) → (s0 … s3)
+                    _mm256_unpacklo_pd(pair_sum(_mm256_mul_pd(v_lo, v_lo)), pair_sum(_mm256_mul_pd(v_hi, v_hi))),
+                    0b11011000);
+                __m256d keep = zero;
+                if (_mm256_movemask_pd(_mm256_cmp_pd(speed2, sticks_below, _CMP_LT_OQ)) != 0xf) {
+                    const __m256d speed = _mm256_sqrt_pd(speed2);
+                    keep = _mm256_and_pd(_mm256_cmp_pd(speed, dv, _CMP_GT_OQ),
+                                         _mm256_sub_pd(one, _mm256_div_pd(dv, speed)));
+                }
+                v_lo = _mm256_mul_pd(_mm256_permute4x64_pd(keep, 0b01010000), v_lo);
+                v_hi = _mm256_mul_pd(_mm256_permute4x64_pd(keep, 0b11111010), v_hi);
+            }
+            w = _mm256_add_pd(w, hi_torque);
+        }
+        _mm256_storeu_pd(v_at, v_lo);
+        _mm256_storeu_pd(v_at + 4, v_hi);
+        _mm256_storeu_pd(omega + i, w);
+        for (int k = 0; k < 16; k += 4) _mm256_store_pd(l_at + k, zero);
+        _mm256_storeu_pd(angle + i, _mm256_add_pd(_mm256_loadu_pd(angle + i), _mm256_mul_pd(vdt, w)));
+        // Drift and wrap (Box::wrap_once: r ≥ L/2 → r − L, r < −L/2 → r + L).
+        int up = 0, down = 0;  // bits 0, 2 (disks 0, 1) and 4, 6 (disks 2, 3): the x lanes
+        const auto drift = [&](__m256d r, __m256d v, int shift) {
+            r = _mm256_add_pd(r, _mm256_mul_pd(vdt, v));
+            const __m256d ge = _mm256_cmp_pd(r, half, _CMP_GE_OQ);
+            const __m256d lt = _mm256_cmp_pd(r, minus_half, _CMP_LT_OQ);
+            up |= _mm256_movemask_pd(ge) << shift;
+            down |= _mm256_movemask_pd(lt) << shift;
+            return shifted(r, ge, lt);
+        };
+        const __m256d r_lo = drift(_mm256_loadu_pd(r_at), v_lo, 0);
+        const __m256d r_hi = drift(_mm256_loadu_pd(r_at + 4), v_hi, 4);
+        _mm256_storeu_pd(r_at, r_lo);
+        _mm256_storeu_pd(r_at + 4, r_hi);
+        if (((up | down) & 0x55) != 0) [[unlikely]] {
+            for (int k = 0; k < 4; ++k)
+                image_x[i + k] += ((up >> (2 * k)) & 1) - ((down >> (2 * k)) & 1);
+        }
+        // |r − reference|² under the minimum image (Box::minimum_image_wrapped: strict >).
+        const auto displacement2 = [&](__m256d r, const double* ref) {
+            const __m256d d = _mm256_sub_pd(r, _mm256_loadu_pd(ref));
+            const __m256d image = shifted(d, _mm256_cmp_pd(d, half, _CMP_GT_OQ), _mm256_cmp_pd(d, minus_half, _CMP_LT_OQ));
+            return _mm256_castpd_si256(pair_sum(_mm256_mul_pd(image, image)));
+        };
+        if constexpr (Speed) {  // |v|², for the time loop's bound on the displacement
+            max_bits = max_bits_of(max_bits, _mm256_castpd_si256(pair_sum(_mm256_mul_pd(v_lo, v_lo))));
+            max_bits = max_bits_of(max_bits, _mm256_castpd_si256(pair_sum(_mm256_mul_pd(v_hi, v_hi))));
+        } else {
+            max_bits = max_bits_of(max_bits, displacement2(r_lo, reference + 2 * i));
+            max_bits = max_bits_of(max_bits, displacement2(r_hi, reference + 2 * i + 4));
+        }
+    }
+    done = i;
+    alignas(32) std::int64_t lanes[4];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), max_bits);
+    return std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
+}
 #endif
 
 }  // namespace
@@ -282,6 +395,20 @@ double kick_drift_rows(const geometry::Box& box, Disks& disks, std::size_t first
                                 &disks.load.data()->force.x, disks.inv_mass.data(),
                                 disks.inv_inertia.data(), reference ? &reference->x : nullptr, done);
         begin = done;  // the scalar loop below takes the remaining < 8 disks
+    }
+#elif defined(__AVX2__)
+    {
+        const auto vector_range =
+            closing_kick_first
+                ? (friction ? kick_drift_avx2<2, true, Speed> : kick_drift_avx2<2, false, Speed>)
+                : (friction ? kick_drift_avx2<1, true, Speed> : kick_drift_avx2<1, false, Speed>);
+        std::ptrdiff_t done = begin;
+        max_bits = vector_range(begin, end, box, h, mu_b_g, dt, &disks.position.data()->x,
+                                &disks.velocity.data()->x, disks.angle.data(),
+                                disks.angular_velocity.data(), disks.image_x.data(),
+                                &disks.load.data()->force.x, disks.inv_mass.data(),
+                                disks.inv_inertia.data(), reference ? &reference->x : nullptr, done);
+        begin = done;  // the scalar loop below takes the remaining < 4 disks
     }
 #endif
     const auto range = closing_kick_first
