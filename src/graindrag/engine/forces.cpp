@@ -3,16 +3,18 @@
 #include "graindrag/engine/forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 // Screening, contact law and scatter input in AVX-512 kernels (screen_pairs, contact_kernel);
 // the portable build runs the scalar contact law, which the compiler vectorises as it can.
 #define GRAINDRAG_AVX512_CONTACTS 1
 #endif
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
 #endif
 // GCC 12 warns "may be used uninitialized" inside its own AVX-512 headers (the undefined
@@ -259,6 +261,53 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
                 _mm512_storeu_pd(spring + m, _mm512_maskz_compress_pd(touch, xi));
             }
             m += static_cast<std::size_t>(__builtin_popcount(touch));
+        }
+    }
+#elif defined(__AVX2__) && defined(__FMA__)
+    if constexpr (!Compact) {
+        // The sparse screening on CPUs with AVX2 and no AVX-512, four pairs at a time: r_i − r_j
+        // from plain loads, the minimum image as Box::minimum_image_wrapped's arithmetic
+        // (r − L·(gt − lt)), |r|² = fma(x, x, y²) as distance2, and the touching offsets
+        // compacted through a table of lane indices per 4-bit mask (AVX2 has no compress).
+        static constexpr auto lanes_of = [] {
+            std::array<std::array<std::uint32_t, 4>, 16> table{};
+            for (unsigned mask = 0; mask < 16; ++mask) {
+                unsigned n = 0;
+                for (unsigned lane = 0; lane < 4; ++lane)
+                    if ((mask >> lane) & 1u) table[mask][n++] = lane;
+            }
+            return table;
+        }();
+        const double* xy = &position[0].x;
+        const double inf = std::numeric_limits<double>::infinity();
+        const __m256d lx = _mm256_set1_pd(box.length_x), hx = _mm256_set1_pd(0.5 * box.length_x);
+        const __m256d ly = _mm256_set1_pd(box.length_y);
+        const __m256d hy = _mm256_set1_pd(box.periodic_y ? 0.5 * box.length_y : inf);
+        const __m256d zero = _mm256_setzero_pd();
+        const auto image = [&](__m256d r, __m256d length, __m256d half) {  // r − L·(gt − lt)
+            const __m256d gt = _mm256_cmp_pd(r, half, _CMP_GT_OQ);
+            const __m256d lt = _mm256_cmp_pd(r, _mm256_sub_pd(zero, half), _CMP_LT_OQ);
+            return _mm256_sub_pd(r, _mm256_or_pd(_mm256_and_pd(gt, length),
+                                                  _mm256_and_pd(lt, _mm256_sub_pd(zero, length))));
+        };
+        const auto diff = [&](std::size_t k) {
+            const Pair pr = pairs[k];
+            return _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{pr.i}), _mm_loadu_pd(xy + 2 * std::size_t{pr.j}));
+        };
+        for (; p + 4 <= c1; p += 4) {
+            const __m256d d01 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(p)), diff(p + 1), 1);
+            const __m256d d23 = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff(p + 2)), diff(p + 3), 1);
+            // (x0, x2, x1, x3) → (x0, x1, x2, x3), and the same for y
+            const __m256d dx = image(_mm256_permute4x64_pd(_mm256_unpacklo_pd(d01, d23), 0b11011000), lx, hx);
+            const __m256d dy = image(_mm256_permute4x64_pd(_mm256_unpackhi_pd(d01, d23), 0b11011000), ly, hy);
+            const __m256d d2 = _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy));
+            const __m256d sum_r = _mm256_loadu_pd(contact_distance + p);
+            const int touch = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(sum_r, sum_r), _CMP_LT_OQ));
+            const __m128i offsets = _mm_add_epi32(
+                _mm_loadu_si128(reinterpret_cast<const __m128i*>(lanes_of[static_cast<unsigned>(touch)].data())),
+                _mm_set1_epi32(static_cast<int>(p - c0)));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(touching + m), offsets);
+            m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(touch)));
         }
     }
 #endif
