@@ -92,7 +92,9 @@ TEST(Sweep, RestartAfterKilledWorkerSkipsFinishedAndResumes) {
     std::ofstream(dir / "plan.toml") << plan;
     const auto out = dir / "s";
     sh("(" + exe + " sweep " + (dir / "plan.toml").string() + " --out " + out.string() + " > " +
-       (dir / "log1").string() + " 2>&1; echo $? > " + (dir / "rc1").string() + ") &");
+       (dir / "log1").string() + " 2>&1; echo $? > " + (dir / "rc1.tmp").string() + "; mv " +
+       (dir / "rc1.tmp").string() + " " + (dir / "rc1").string() + ") &");  // rc1 appears whole:
+    // the shell creates a redirect's file before it writes to it, and a read in between saw ""
     const auto victim = out / "points" / "p0001" / "checkpoint.bin";
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (!fs::exists(victim) && std::chrono::steady_clock::now() < deadline)
