@@ -85,7 +85,6 @@ struct alignas(32) Load {
     Vec2 force;           ///< contact force summed this step          [k_n d]
     double torque = 0.0;  ///< contact torque about +z                 [k_n d²]
     double unused = 0.0;
-    friend bool operator==(const Load&, const Load&) = default;
 };
 static_assert(sizeof(Load) == 32);
 
