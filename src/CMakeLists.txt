@@ -23,7 +23,8 @@ add_library(graindrag_engine STATIC
   graindrag/engine/packing.cpp
   graindrag/engine/system_builder.cpp
   graindrag/engine/team_balance.cpp
-  graindrag/engine/simulation.cpp)
+  graindrag/engine/simulation.cpp
+  graindrag/engine/contact_records.cpp)
 add_library(graindrag::engine ALIAS graindrag_engine)
 # The kicks must round the same in kick_disks and in the fused kick-drift (Simulation::run(n) ==
 # n × step(), bit for bit): no fused multiply-adds chosen differently per loop by the compiler.
@@ -71,7 +72,9 @@ target_link_libraries(graindrag_theory PUBLIC graindrag::core PRIVATE fmt::fmt)
 
 add_library(graindrag_analysis STATIC
   graindrag/analysis/steady_state.cpp
-  graindrag/analysis/drag_fit.cpp)
+  graindrag/analysis/drag_fit.cpp
+  graindrag/analysis/coarse_grain.cpp
+  graindrag/analysis/streamlines.cpp)
 add_library(graindrag::analysis ALIAS graindrag_analysis)
 target_link_libraries(graindrag_analysis PUBLIC graindrag::theory PRIVATE Eigen3::Eigen fmt::fmt)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is

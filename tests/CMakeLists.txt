@@ -9,6 +9,7 @@ add_executable(graindrag_unit_tests
   unit/contact/contact_force_test.cpp
   unit/engine/neighbor_list_test.cpp
   unit/engine/forces_test.cpp
+  unit/engine/contact_records_test.cpp
   unit/engine/integrator_test.cpp
   unit/engine/team_balance_test.cpp
   unit/engine/system_builder_test.cpp
@@ -18,7 +19,9 @@ add_executable(graindrag_unit_tests
   unit/app/config_test.cpp
   unit/theory/collision_model_test.cpp
   unit/analysis/steady_state_test.cpp
-  unit/analysis/drag_fit_test.cpp)
+  unit/analysis/drag_fit_test.cpp
+  unit/analysis/coarse_grain_test.cpp
+  unit/analysis/streamlines_test.cpp)
 target_link_libraries(graindrag_unit_tests PRIVATE graindrag_app graindrag::io GTest::gtest_main)
 gtest_discover_tests(graindrag_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
