@@ -6,6 +6,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 
 add_library(graindrag_app STATIC
   config.cpp
+  field_sampler.cpp
   progress.cpp
   run_directory.cpp
   commands/run.cpp

@@ -7,6 +7,7 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -239,6 +240,21 @@ void fill_run(const Getter& g, RunConfig& c) {
     c.output.write_dump = fmt_choice != "vtk";
     c.output.write_vtk = fmt_choice != "dump";
     c.output.progress = choice(g, "output", "progress", {"auto", "bar", "lines", "none"});
+    c.fields.enabled = g.flag("fields", "enabled");
+    c.fields.start_step = count(g, "fields", "start_step", 0);
+    c.fields.every = count(g, "fields", "every", 1);
+    c.fields.half_width_x = g.num("fields", "half_width_x");
+    c.fields.half_width_y = g.num("fields", "half_width_y");
+    c.fields.spacing = g.num("fields", "spacing");
+    c.fields.kernel_width = g.num("fields", "kernel_width");
+    for (const auto& [key, v] : {std::pair{"half_width_x", c.fields.half_width_x}, {"half_width_y", c.fields.half_width_y},
+                                 {"spacing", c.fields.spacing}, {"kernel_width", c.fields.kernel_width}})
+        if (!(v > 0.0 && v <= 1e4)) bad(fmt::format("fields.{}", key), fmt::format("{}", v), "must be in (0, 1e4] [d]");
+    if (c.fields.spacing > c.fields.kernel_width)
+        bad("fields.spacing", fmt::format("{}", c.fields.spacing),
+            fmt::format("must be <= fields.kernel_width = {} (a coarser grid undersamples the kernel)", c.fields.kernel_width));
+    if (c.fields.half_width_x / c.fields.spacing > 4000 || c.fields.half_width_y / c.fields.spacing > 4000)
+        bad("fields.spacing", fmt::format("{}", c.fields.spacing), "gives more than 8001 nodes per axis; use a coarser grid");
     c.threads = static_cast<int>(count(g, "run", "threads", 0));
     c.engine.max_overlap = g.num("run", "max_overlap");
     if (!(c.engine.max_overlap > 0.0 && c.engine.max_overlap < 1.0))

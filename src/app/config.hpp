@@ -22,6 +22,17 @@ struct OutputParams {
     std::string progress = "auto";
 };
 
+/// Coarse-grained fields sampled during a run (configs/default.toml, [fields]).
+struct FieldsParams {
+    bool enabled = false;
+    std::uint64_t start_step = 0;  ///< first step sampled
+    std::uint64_t every = 500;     ///< steps between samples
+    double half_width_x = 30.0;    ///< [d]
+    double half_width_y = 30.0;    ///< [d]
+    double spacing = 0.5;          ///< grid spacing h [d]
+    double kernel_width = 2.0;     ///< Gaussian width w [d]
+};
+
 /// The fully resolved configuration of one run.
 struct RunConfig {
     engine::SystemParams system{};
@@ -29,6 +40,7 @@ struct RunConfig {
     engine::PackingParams packing{};
     engine::EngineParams engine{};
     OutputParams output{};
+    FieldsParams fields{};
     std::uint64_t steps = 0;
     double dt_requested = 0.0;  ///< time.dt as given (0 = automatic)
     double dt_fraction = 0.02;

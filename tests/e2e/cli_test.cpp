@@ -80,6 +80,8 @@ TEST(Cli, BadInputIsRejectedWithExitTwoAndWritesNothing) {
         {"unreadable file", "--set init.file=/nonexistent/grains.csv", "/nonexistent/grains.csv"},
         {"unreadable config", "/nonexistent/config.toml", "/nonexistent/config.toml"},
         {"bad --set", "--set nonsense", "--set"},
+        {"fields grid", "--set fields.spacing=-0.5", "fields.spacing"},
+        {"fields kernel", "--set fields.kernel_width=0.2 --set fields.spacing=0.5", "fields.spacing"},
     };
     for (const auto& c : cases) {
         const auto out = dir / "out";
@@ -151,6 +153,34 @@ TEST(Cli, ResumeGivesBitIdenticalFinalState) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(slurp(dir / "a" / "final.data"), slurp(dir / "b" / "final.data"));
     EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
+}
+
+// Coarse-grained fields: the files appear, the averages of a run resumed half-way are those of
+// the straight run (the accumulator travels with the checkpoint), and a resume that changes the
+// grid is refused.
+TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
+    const auto dir = scratch("fields");
+    const std::string common = small + "--set output.checkpoint_every=400 --set output.snapshot_every=0 "
+                               "--set fields.enabled=true --set fields.start_step=200 --set fields.every=200 "
+                               "--set fields.half_width_x=12 --set fields.half_width_y=12 ";
+    ASSERT_EQ(run("run " + common + "--set time.steps=1600 --out " + (dir / "a").string(), dir).status, 0);
+    ASSERT_EQ(run("run " + common + "--set time.steps=800 --out " + (dir / "b").string(), dir).status, 0);
+    const auto r = run("run --resume " + (dir / "b").string() + " --set time.steps=1600 --set output.progress=none", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* f : {"fields/fields.csv", "fields/fields.vtk", "fields/fields.json", "fields/sums.bin"})
+        EXPECT_TRUE(fs::exists(dir / "a" / f)) << f;
+    EXPECT_EQ(slurp(dir / "a" / "fields" / "fields.csv"), slurp(dir / "b" / "fields" / "fields.csv"));
+    const std::string meta = slurp(dir / "a" / "fields" / "fields.json");
+    EXPECT_EQ(manifest_number(meta, "snapshots"), 8.0);  // steps 200, 400, ..., 1600
+    EXPECT_EQ(manifest_number(meta, "first_sample_step"), 200.0);
+    EXPECT_EQ(slurp(dir / "a" / "fields" / "fields.json"), slurp(dir / "b" / "fields" / "fields.json"));
+    std::ifstream csv(dir / "a" / "fields" / "fields.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("x,y,density,momentum_x,momentum_y,velocity_x,velocity_y,stress_xx,stress_xy,stress_yy", 0), 0u);
+    const auto changed = run("run --resume " + (dir / "b").string() + " --set time.steps=2000 --set fields.spacing=0.25", dir);
+    EXPECT_EQ(changed.status, 2) << changed.err;
+    EXPECT_NE(changed.err.find("must not change across a resume"), std::string::npos) << changed.err;
 }
 
 // A start state read back from the run's own LAMMPS data file and from a CSV; a plain bed

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include "commands.hpp"
 #include "config.hpp"
+#include "field_sampler.hpp"
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/simulation.hpp"
 #include "graindrag/io/checkpoint.hpp"
@@ -175,6 +177,16 @@ int run_command(const RunOptions& opt) {
     engine::Simulation sim(cfg.engine, std::move(state));
     if (sim.state().step > cfg.steps)
         throw ConfigError(fmt::format("time.steps = {}: the checkpoint is already at step {}", cfg.steps, sim.state().step));
+    std::optional<FieldSampler> fields;  // coarse-grained fields, [fields] enabled
+    if (cfg.fields.enabled) {
+        fields.emplace(cfg.fields);
+        if (resuming) fields->load_if_present(dir.root);
+    }
+    // A checkpoint and, with the fields, their accumulator as of the same step.
+    const auto write_checkpoint = [&] {
+        io::write_checkpoint(dir.checkpoint().string(), sim.checkpoint_state());
+        if (fields) fields->save(dir.root);
+    };
 
     // 2. The run directory.
     RunRecord rec;
@@ -207,6 +219,7 @@ int run_command(const RunOptions& opt) {
     if (!resuming) {
         series.write(sim);
         write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
+        if (fields && fields->due(sim.state().step)) fields->sample(sim);  // a resume sampled it before
     }
     rec.x_start = sim.state().intruder.position.x;
     rec.t_start = sim.state().time;
@@ -222,7 +235,7 @@ int run_command(const RunOptions& opt) {
             if (stop_requested) {
                 const double loop = wall();
                 sim.check_finite();
-                io::write_checkpoint(dir.checkpoint().string(), sim.checkpoint_state());
+                write_checkpoint();
                 series.flush();
                 progress.finish(sim.state().step);
                 finish_manifest(rec, dir, sim, sim.state().step - first, loop, wall(), "interrupted");
@@ -239,9 +252,11 @@ int run_command(const RunOptions& opt) {
             const std::uint64_t chunk = std::min({cfg.steps - now, std::uint64_t{64},
                                                   until_multiple(out.timeseries_every),
                                                   until_multiple(out.snapshot_every),
-                                                  until_multiple(out.checkpoint_every)});
+                                                  until_multiple(out.checkpoint_every),
+                                                  fields ? fields->steps_to_next(now) : std::uint64_t{64}});
             sim.run(chunk);
             const std::uint64_t s = sim.state().step;
+            if (fields && fields->due(s)) fields->sample(sim);
             if (s % out.timeseries_every == 0) {
                 sim.check_finite();
                 series.write(sim);
@@ -251,7 +266,7 @@ int run_command(const RunOptions& opt) {
             if (s % out.checkpoint_every == 0) {
                 sim.check_finite();
                 series.flush();  // on disk at least as far as the checkpoint (a resume truncates to it)
-                io::write_checkpoint(dir.checkpoint().string(), sim.checkpoint_state());
+                write_checkpoint();
             }
             progress.update(s);
         }
@@ -267,7 +282,8 @@ int run_command(const RunOptions& opt) {
     sim.check_finite();
     progress.finish(sim.state().step);
     series.flush();
-    io::write_checkpoint(dir.checkpoint().string(), sim.checkpoint_state());
+    write_checkpoint();
+    if (fields) fields->write(dir.root, cfg);
     if (out.snapshot_every == 0 || sim.state().step % out.snapshot_every != 0)
         write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
     io::write_lammps_data(dir.final_data().string(), sim.state());
