@@ -66,7 +66,9 @@ add_library(graindrag::io ALIAS graindrag_io)
 target_link_libraries(graindrag_io PUBLIC graindrag::engine PRIVATE fmt::fmt)
 
 add_library(graindrag_theory STATIC
-  graindrag/theory/collision_model.cpp)
+  graindrag/theory/collision_model.cpp
+  graindrag/theory/flow_past_ellipse.cpp
+  graindrag/theory/airy_ellipse.cpp)
 add_library(graindrag::theory ALIAS graindrag_theory)
 target_link_libraries(graindrag_theory PUBLIC graindrag::core PRIVATE fmt::fmt)
 
@@ -74,7 +76,8 @@ add_library(graindrag_analysis STATIC
   graindrag/analysis/steady_state.cpp
   graindrag/analysis/drag_fit.cpp
   graindrag/analysis/coarse_grain.cpp
-  graindrag/analysis/streamlines.cpp)
+  graindrag/analysis/streamlines.cpp
+  graindrag/analysis/airy_fit.cpp)
 add_library(graindrag::analysis ALIAS graindrag_analysis)
 target_link_libraries(graindrag_analysis PUBLIC graindrag::theory PRIVATE Eigen3::Eigen fmt::fmt)
 # GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen is

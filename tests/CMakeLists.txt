@@ -18,10 +18,13 @@ add_executable(graindrag_unit_tests
   unit/io/snapshot_writer_test.cpp
   unit/app/config_test.cpp
   unit/theory/collision_model_test.cpp
+  unit/theory/flow_past_ellipse_test.cpp
+  unit/theory/airy_ellipse_test.cpp
   unit/analysis/steady_state_test.cpp
   unit/analysis/drag_fit_test.cpp
   unit/analysis/coarse_grain_test.cpp
-  unit/analysis/streamlines_test.cpp)
+  unit/analysis/streamlines_test.cpp
+  unit/analysis/airy_fit_test.cpp)
 target_link_libraries(graindrag_unit_tests PRIVATE graindrag_app graindrag::io GTest::gtest_main)
 gtest_discover_tests(graindrag_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

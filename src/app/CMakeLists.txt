@@ -12,6 +12,8 @@ add_library(graindrag_app STATIC
   commands/run.cpp
   commands/sweep.cpp
   commands/figures.cpp
+  commands/fields.cpp
+  csv_table.cpp
   sweep_plan.cpp
   sweep_report.cpp
   mpi_context.cpp

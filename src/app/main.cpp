@@ -32,10 +32,33 @@ int main(int argc, char** argv) {
     sweep_cmd->add_option("--workers", sweep.workers, "Parallel runs (overrides sweep.workers; 0 = one per core)");
 
     app::FiguresOptions figures;
-    auto* figures_cmd = cli.add_subcommand("figures", "Paper Figs. 2 and 3 (PNG + PDF) from finished sweeps");
-    figures_cmd->add_option("--results", figures.results, "Directory holding instability/, drag-ellipse/, drag-circle/")
+    auto* figures_cmd = cli.add_subcommand("figures", "Paper Figs. 2-8 (PNG + PDF) from finished sweeps and analysed field runs");
+    figures_cmd->add_option("--results", figures.results, "Directory holding instability/, drag-ellipse/, drag-circle/, fields-flow/, fields-stress/")
         ->capture_default_str();
     figures_cmd->add_option("--out", figures.out, "Where the figures go")->capture_default_str();
+
+    app::FieldsOptions fields;
+    auto* fields_cmd = cli.add_subcommand(
+        "fields", "Streamlines vs theory, surface stresses, Fourier components, Airy fit (paper Secs. 3.3-3.4) "
+                  "from a run with [fields] enabled");
+    fields_cmd->add_option("run", fields.run, "Run directory (written with --set fields.enabled=true)")->required();
+    fields_cmd->add_option("--surface-samples", fields.surface_samples, "Points on the intruder's surface")
+        ->capture_default_str()->check(CLI::Range(16, 100000));
+    fields_cmd->add_option("--seed-spacing", fields.seed_spacing, "Spacing of the streamlines' upstream seeds [d]")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    fields_cmd->add_option("--seed-reach", fields.seed_reach, "Seeds span |y| <= R1 + this [d]")
+        ->capture_default_str()->check(CLI::NonNegativeNumber);
+    fields_cmd->add_option("--streamline-step", fields.streamline_step, "RK4 arc-length step [d]")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    fields_cmd->add_option("--min-density", fields.min_density_fraction,
+                           "The simulated flow ends where the density falls below this fraction of its maximum")
+        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+
+    fields_cmd->add_option("--surface-offset", fields.surface_offset,
+                           "Sample the stresses on the confocal ellipse this far outside the surface along x [d]")
+        ->capture_default_str()->check(CLI::NonNegativeNumber);
+    fields_cmd->add_option("--max-harmonic", fields.max_harmonic, "Fourier components n = 0 ... this")
+        ->capture_default_str()->check(CLI::Range(3, 100));
 
     auto* config_cmd = cli.add_subcommand("config", "Print the default configuration as commented TOML");
 
@@ -52,6 +75,7 @@ int main(int argc, char** argv) {
         }
         if (sweep_cmd->parsed()) return app::sweep_command(sweep);
         if (figures_cmd->parsed()) return app::figures_command(figures);
+        if (fields_cmd->parsed()) return app::fields_command(fields);
         return app::run_command(run);
     } catch (const ConfigError& e) {
         fmt::print(stderr, "graindrag: error: {}\n", e.what());

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config.hpp"
+#include "csv_table.hpp"
 #include "graindrag/analysis/drag_fit.hpp"
 #include "graindrag/analysis/steady_state.hpp"
 #include "graindrag/contact/contact_force.hpp"
@@ -155,30 +156,8 @@ void write_rotation_summary(const fs::path& root, const std::vector<PointResult>
 }  // namespace
 
 IntruderSeries read_intruder_series(const fs::path& path) {
-    std::ifstream in(path);
-    if (!in) throw IoError(fmt::format("{}: cannot read", path.string()));
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    for (std::stringstream h(line); std::getline(h, line, ',');) names.push_back(line);
-    auto column = [&](const std::string& n) {
-        const auto it = std::find(names.begin(), names.end(), n);
-        if (it == names.end()) throw IoError(fmt::format("{}: no column '{}'", path.string(), n));
-        return static_cast<std::size_t>(it - names.begin());
-    };
-    const std::size_t ct = column("t"), cx = column("x"), cv = column("vx"), ch = column("theta");
-    IntruderSeries s;
-    std::vector<double> row(names.size());
-    while (std::getline(in, line)) {
-        std::stringstream r(line);
-        std::string cell;
-        for (std::size_t c = 0; c < names.size() && std::getline(r, cell, ','); ++c) row[c] = std::stod(cell);
-        s.t.push_back(row[ct]);
-        s.x.push_back(row[cx]);
-        s.vx.push_back(row[cv]);
-        s.theta.push_back(row[ch]);
-    }
-    return s;
+    const CsvColumns table = read_csv_columns(path);
+    return {table["t"], table["x"], table["vx"], table["theta"]};
 }
 
 SweepSummary write_sweep_report(const fs::path& root, const SweepPlan& plan,

@@ -178,6 +178,24 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     std::string header;
     std::getline(csv, header);
     EXPECT_EQ(header.rfind("x,y,density,momentum_x,momentum_y,velocity_x,velocity_y,stress_xx,stress_xy,stress_yy", 0), 0u);
+    // The analysis of those fields: every file, the Airy fit's matrix as conditioned as ERRATA
+    // says (cond ≈ 100–200 at ρ0), one streamline per source and seed.
+    const auto analysed = run("fields " + (dir / "a").string(), dir);
+    ASSERT_EQ(analysed.status, 0) << analysed.err;
+    for (const char* f : {"streamlines.csv", "mapping.csv", "surface.csv", "fourier.csv", "airy_field.csv", "analysis.json"})
+        EXPECT_TRUE(fs::exists(dir / "a" / "fields" / f)) << f;
+    const std::string analysis = slurp(dir / "a" / "fields" / "analysis.json");
+    EXPECT_GT(manifest_number(analysis, "condition_number"), 100.0) << analysis;
+    EXPECT_LT(manifest_number(analysis, "condition_number"), 250.0) << analysis;
+    std::ifstream fourier(dir / "a" / "fields" / "fourier.csv");
+    int fourier_rows = -1;
+    for (std::string l; std::getline(fourier, l);) ++fourier_rows;
+    EXPECT_EQ(fourier_rows, 11);  // n = 0 … 10
+    const std::string lines = slurp(dir / "a" / "fields" / "streamlines.csv");
+    for (const char* source : {"\nsimulation,", "\nperfect_fluid,", "\nstokes_exact,", "\nstokes_raynor_table,"})
+        EXPECT_NE(lines.find(source), std::string::npos) << source;
+    EXPECT_EQ(run("fields " + (dir / "nowhere").string(), dir).status, 2);
+
     const auto changed = run("run --resume " + (dir / "b").string() + " --set time.steps=2000 --set fields.spacing=0.25", dir);
     EXPECT_EQ(changed.status, 2) << changed.err;
     EXPECT_NE(changed.err.find("must not change across a resume"), std::string::npos) << changed.err;

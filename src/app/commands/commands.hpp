@@ -50,8 +50,33 @@ struct FiguresOptions {
     std::string out = "results/figures";  ///< PNG + PDF
 };
 
-/// Fig. 2 (θ(t*) of the instability sweep) and Fig. 3 (F_drag vs V, ellipse and circle, fit and
-/// collision model) with matplotlib, from the CSV files the sweeps wrote.
+/// Fig. 2 (θ(t*) of the instability sweep), Fig. 3 (F_drag vs V, ellipse and circle, fit and
+/// collision model) and Figs. 4–8 (conformal map, streamlines, surface stresses, Fourier
+/// components, |σ_xy| measured and from the Airy fit) with matplotlib, from the CSV files the
+/// sweeps and `graindrag fields` wrote.
 int figures_command(const FiguresOptions& options);
+
+}  // namespace graindrag::app
+
+namespace graindrag::app {
+
+/// Options of `graindrag fields`.
+struct FieldsOptions {
+    std::string run;                    ///< a run directory written with [fields] enabled
+    std::size_t surface_samples = 256;  ///< K points on the intruder's surface
+    double seed_spacing = 2.0;          ///< [d] between the streamlines' upstream seeds
+    double seed_reach = 10.0;           ///< [d] seeds span |y| <= R1 + seed_reach
+    double seed_inset = 5.0;            ///< [d] seeds at x = grid edge − inset (upstream, +x)
+    double streamline_step = 0.1;       ///< [d] RK4 arc-length step
+    double min_density_fraction = 0.3;  ///< the simulated flow ends where ρ < this × max ρ
+    double surface_offset = 0.0;        ///< [d] sample the confocal ellipse through (R2 + offset, 0)
+    int max_harmonic = 10;              ///< Fourier components n = 0 … max_harmonic
+};
+
+/// Streamlines of the run's averaged flow, the perfect fluid and the Stokes flows from the same
+/// seeds (fields/streamlines.csv); stresses on the intruder's surface (fields/surface.csv),
+/// their Fourier components and the Airy-stress fit (fields/fourier.csv, airy.json,
+/// airy_field.csv). Throws ConfigError if the run wrote no fields.
+int fields_command(const FieldsOptions& options);
 
 }  // namespace graindrag::app

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `graindrag figures`: the paper's figures from the CSV tables of finished sweeps (app layer).
+// `graindrag figures`: the paper's figures from the CSV tables of finished sweeps and field runs
+// (app layer).
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -47,9 +48,19 @@ int figures_command(const FiguresOptions& opt) {
     if (!sweeps.empty())
         (python("fig03_drag_law.py", fmt::format("--sweep{} --label{} --output {}", sweeps, labels,
                                                  (out / "fig03_drag_law.png").string())) == 0 ? made : failed)++;
+    // Figs. 4–8: the runs of configs/fields_flow.toml and configs/fields_stress.toml, analysed by
+    // `graindrag fields` (fields/streamlines.csv, surface.csv, fourier.csv, airy_field.csv).
+    std::string field_args;
+    if (fs::exists(results / "fields-flow" / "fields" / "streamlines.csv"))
+        field_args += fmt::format(" --flow {}", (results / "fields-flow").string());
+    if (fs::exists(results / "fields-stress" / "fields" / "airy_field.csv"))
+        field_args += fmt::format(" --stress {}", (results / "fields-stress").string());
+    if (!field_args.empty())
+        (python("fig_fields.py", fmt::format("{} --out {}", field_args, out.string())) == 0 ? made : failed)++;
     if (made + failed == 0)
         throw ConfigError(fmt::format("--results {}: no finished sweeps (instability, drag-ellipse, drag-circle) "
-                                      "there; run the sweeps in configs/sweeps first", results.string()));
+                                      "or analysed field runs (fields-flow, fields-stress) there; run the sweeps in "
+                                      "configs/sweeps and the runs of configs/fields_*.toml first", results.string()));
     fmt::print("figures: {} written to {}, {} failed\n", made, out.string(), failed);
     return failed == 0 ? 0 : 1;
 }

@@ -164,16 +164,20 @@ int run_command(const RunOptions& opt) {
         state = io::read_checkpoint(dir.checkpoint().string());
         // The time step the run used (it may have been resolved from a loaded file's grains).
         cfg.engine.dt = read_json(dir.manifest()).at("dt").get<double>();
+#ifdef GRAINDRAG_OPENMP
+        if (cfg.threads > 0) omp_set_num_threads(cfg.threads);
+#endif
     } else {
         cfg = load_config(opt.config, opt.sets);
         if (std::filesystem::exists(dir.root) && !opt.force)
             throw ConfigError(fmt::format("--out {}: the directory exists; add --force to replace it or use "
                                           "--resume {} to continue it", dir.root.string(), dir.root.string()));
+#ifdef GRAINDRAG_OPENMP
+        // run.threads holds for the packing too (its forces do not depend on the thread count).
+        if (cfg.threads > 0) omp_set_num_threads(cfg.threads);
+#endif
         state = initial_state(cfg, input_id);
     }
-#ifdef GRAINDRAG_OPENMP
-    if (cfg.threads > 0) omp_set_num_threads(cfg.threads);
-#endif
     engine::Simulation sim(cfg.engine, std::move(state));
     if (sim.state().step > cfg.steps)
         throw ConfigError(fmt::format("time.steps = {}: the checkpoint is already at step {}", cfg.steps, sim.state().step));

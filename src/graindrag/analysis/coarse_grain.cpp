@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -62,18 +63,31 @@ void CoarseGrainer::add(const FieldSnapshot& s) {
     const double reach = cutoff_widths * w;
     const double norm = 1.0 / (std::numbers::pi * w2);  // ∫φ d²r = 1
     const std::size_t nx = grid_.nx;
-    // Grains: mass, momentum, momentum flux at each node within 3w.
+    // Grains: mass, momentum, momentum flux at each node within 3w. The Gaussian factorises,
+    // exp(−|q|²/w²) = exp(−q_x²/w²) exp(−q_y²/w²): 2 × 6w/h exponentials per grain instead of
+    // (6w/h)².
+    std::vector<double> gauss_x, gauss_y;
     for (std::size_t g = 0; g < s.position.size(); ++g) {
         const Vec2 r = s.position[g], v = s.velocity[g];
         const double m = s.mass[g];
         const NodeRange kx = nodes_within(grid_.x0, h, nx, r.x - reach, r.x + reach);
         const NodeRange ky = nodes_within(grid_.y0, h, grid_.ny, r.y - reach, r.y + reach);
+        if (kx.first == kx.last || ky.first == ky.last) continue;
+        gauss_x.resize(kx.last - kx.first);
+        gauss_y.resize(ky.last - ky.first);
+        for (std::size_t k = kx.first; k < kx.last; ++k) {
+            const double q = grid_.node(k, 0).x - r.x;
+            gauss_x[k - kx.first] = std::exp(-q * q / w2);
+        }
+        for (std::size_t l = ky.first; l < ky.last; ++l) {
+            const double q = grid_.node(0, l).y - r.y;
+            gauss_y[l - ky.first] = m * norm * std::exp(-q * q / w2);
+        }
         for (std::size_t l = ky.first; l < ky.last; ++l)
             for (std::size_t k = kx.first; k < kx.last; ++k) {
                 const Vec2 q = grid_.node(k, l) - r;
-                const double q2 = norm2(q);
-                if (q2 > reach * reach) continue;
-                const double mphi = m * norm * std::exp(-q2 / w2);
+                if (norm2(q) > reach * reach) continue;
+                const double mphi = gauss_x[k - kx.first] * gauss_y[l - ky.first];
                 double* a = &sums_[accumulators_per_node * (l * nx + k)];
                 a[0] += mphi;
                 a[1] += mphi * v.x;

@@ -40,8 +40,8 @@ double delta_cosh_minus_sinh(double delta) {
 /// f' = sinh ρ0 sinh δ + δ sinh ρ; f'' − f = 2 sinh ρ.
 StokesProfile exact_f(double rho0, double rho) {
     const double delta = rho - rho0;
-    const double f = std::cosh(rho0) * delta_cosh_minus_sinh(delta) +
-                     delta * std::sinh(rho0) * std::sinh(delta);
+    const double f =
+        std::cosh(rho0) * delta_cosh_minus_sinh(delta) + delta * std::sinh(rho0) * std::sinh(delta);
     const double df = std::sinh(rho0) * std::sinh(delta) + delta * std::sinh(rho);
     return {f, df, 2.0 * std::sinh(rho)};
 }
@@ -50,10 +50,9 @@ StokesProfile exact_f(double rho0, double rho) {
 void require_rhos(double rho0, double rho1, const char* who) {
     require(std::isfinite(rho0) && rho0 > 0.0, fmt::format("{}.rho0", who), rho0,
             "must be finite and > 0");
-    require(rho1 >= rho0 + kMinOuterRhoGap && rho1 <= kMaxOuterRho, fmt::format("{}.rho1", who),
-            rho1,
-            fmt::format("must be in [rho0 + {}, {}] (rho0 = {})", kMinOuterRhoGap, kMaxOuterRho,
-                        rho0));
+    require(
+        rho1 >= rho0 + kMinOuterRhoGap && rho1 <= kMaxOuterRho, fmt::format("{}.rho1", who), rho1,
+        fmt::format("must be in [rho0 + {}, {}] (rho0 = {})", kMinOuterRhoGap, kMaxOuterRho, rho0));
 }
 
 EllipticFrame make_frame(const StokesFlowParams& p) {
@@ -79,7 +78,7 @@ void PerfectFluidParams::validate() const {
 PerfectFluidFlow::PerfectFluidFlow(const PerfectFluidParams& params) : params_(params) {
     params_.validate();
     const double r1 = params_.semi_major, r2 = params_.semi_minor;
-    c_ = 0.5 * (r1 + r2);                       // paper Sec. 3.3: c = (R1 + R2)/2
+    c_ = 0.5 * (r1 + r2);                         // paper Sec. 3.3: c = (R1 + R2)/2
     a_ = 0.5 * std::sqrt((r1 - r2) * (r1 + r2));  // a = sqrt(R1² − R2²)/2
 }
 
@@ -115,8 +114,10 @@ Vec2 PerfectFluidFlow::velocity(Vec2 p) const {
 
 std::string_view stokes_form_name(StokesForm form) {
     switch (form) {
-        case StokesForm::exact: return "exact";
-        case StokesForm::raynor_table: return "raynor_table";
+        case StokesForm::exact:
+            return "exact";
+        case StokesForm::raynor_table:
+            return "raynor_table";
     }
     return "unknown";
 }
@@ -164,7 +165,8 @@ RaynorTableCoefficients raynor_table_coefficients(double rho0, double rho1) {
     const double ch1 = std::cosh(rho1), sh1 = std::sinh(rho1), th1 = std::tanh(rho1);
     // Table KABCD: the common denominator
     const double den = ch1 * sh1 - 2.0 / th1 + 3.0 * rho1;
-    // numerator of the bracket shared by K, A, B: 2 cosh ρ0 sinh ρ0 + 15ρ0 tanh²ρ0 − 3ρ0 − 15 tanh ρ0
+    // numerator of the bracket shared by K, A, B:
+    // 2 cosh ρ0 sinh ρ0 + 15ρ0 tanh²ρ0 − 3ρ0 − 15 tanh ρ0
     const double n0 = 2.0 * ch0 * sh0 + 15.0 * rho0 * th0 * th0 - 3.0 * rho0 - 15.0 * th0;
     // numerator of A's sech ρ0 bracket: cosh²ρ0 + 6ρ0² − 15ρ0 tanh ρ0
     const double q0 = ch0 * ch0 + 6.0 * rho0 * rho0 - 15.0 * rho0 * th0;
@@ -208,8 +210,7 @@ StokesProfile StokesFlow::profile(double rho) const {
     const double dh = 3.0 * ch * ch * sh + 6.0 * rho * rho * sh - 15.0 * sh - 3.0 * rho * ch;
     const double lh = 6.0 * ch * sh * sh + 2.0 * ch * ch * ch - 18.0 * ch + 24.0 * rho * sh;
     return {t.A * ch + t.B * sh + t.C * rho * ch + t.D * h,
-            t.A * sh + t.B * ch + t.C * (ch + rho * sh) + t.D * dh,
-            2.0 * t.C * sh + t.D * lh};
+            t.A * sh + t.B * ch + t.C * (ch + rho * sh) + t.D * dh, 2.0 * t.C * sh + t.D * lh};
 }
 
 double StokesFlow::stream_function(EllipticPoint e) const {

@@ -19,13 +19,14 @@ namespace graindrag::theory {
 //
 // Outside the fluid (inside the body; for Stokes flow also beyond the outer boundary ρ1) every
 // per-point function returns quiet NaN (a NaN complex / NaN vector), never a number. Points within
-// a relative 1e-12 of the surface (rounding of points placed on it) count as fluid.
+// 1e-12 of a boundary (relative on x²/R2² + y²/R1², absolute on ρ: the rounding of points placed
+// on it) count as fluid.
 
 /// Parameters of the perfect (potential) fluid past the ellipse.
 struct PerfectFluidParams {
-    double semi_major = 7.5;  ///< R1, half-axis across the flow (y), R1 >= R2        [d]
-    double semi_minor = 3.75; ///< R2, half-axis along the flow (x), 0 < R2 <= R1     [d]
-    double speed = 1.0;       ///< V, intruder speed; the far flow is −V x̂ (any finite) [d/τ]
+    double semi_major = 7.5;   ///< R1, half-axis across the flow (y), R1 >= R2        [d]
+    double semi_minor = 3.75;  ///< R2, half-axis along the flow (x), 0 < R2 <= R1     [d]
+    double speed = 1.0;        ///< V, intruder speed; the far flow is −V x̂ (any finite) [d/τ]
     /// Throws ConfigError ("perfect_fluid.semi_minor = 9: must be in (0, semi_major = 7.5]").
     void validate() const;
 };
@@ -68,7 +69,8 @@ private:
 enum class StokesForm {
     /// ERRATA's exact solution Ψ/(U R1) = C [(ρ−ρ0) cosh ρ − cosh ρ0 sinh(ρ−ρ0)] cos ϑ,
     /// C = (cosh ρ1/cosh ρ0)/[(ρ1−ρ0) cosh ρ1 − cosh ρ0 sinh(ρ1−ρ0)]: biharmonic, no slip at
-    /// ρ0, Ψ = U y at ρ1 (three conditions, three biharmonic functions cosh, sinh, ρ cosh).
+    /// ρ0, Ψ = U y at ρ1 (three conditions for the three biharmonic g(ρ) cos ϑ: g = cosh, sinh,
+    /// ρ cosh); it cannot also have ω = 0 on ρ1, and does not.
     exact,
     /// The paper's Table KABCD (after Raynor 2002) with ERRATA's corrections ("B sin ρ" read as
     /// B sinh ρ; A's sech ρ0 bracket led by ρ0, not 1). AN APPROXIMATION: the D term
@@ -81,7 +83,8 @@ enum class StokesForm {
 /// "exact" or "raynor_table" (for file names and figure legends).
 std::string_view stokes_form_name(StokesForm form);
 
-/// Smallest accepted ρ1 − ρ0: below it the table's K·den ∝ (ρ1 − ρ0)³ is lost to rounding.
+/// Smallest accepted ρ1 − ρ0. The table's K·den ∝ (ρ1 − ρ0)³ cancels: its boundary conditions
+/// hold to ~2e-6 (relative) at this gap, 4e-9 at 0.01, 7e-12 at 0.1, rounding beyond 1.
 inline constexpr double kMinOuterRhoGap = 1e-3;
 /// Largest accepted ρ1 (an outer ellipse of half-axis ~ c e^100/2, far beyond any box; keeps
 /// cosh³ρ finite).
@@ -90,12 +93,12 @@ inline constexpr double kMaxOuterRho = 100.0;
 /// Parameters of the Stokes flow between the intruder (ρ = ρ0) and an outer confocal ellipse
 /// ρ = ρ1 (paper App. B). Needs a true ellipse, 0 < R2 < R1 (a circle has no elliptic frame).
 struct StokesFlowParams {
-    double semi_major = 7.5;  ///< R1, half-axis across the flow (y)                  [d]
-    double semi_minor = 3.75; ///< R2, half-axis along the flow (x), 0 < R2 < R1       [d]
+    double semi_major = 7.5;   ///< R1, half-axis across the flow (y)                  [d]
+    double semi_minor = 3.75;  ///< R2, half-axis along the flow (x), 0 < R2 < R1       [d]
     /// ρ1, the outer boundary, in [ρ0 + kMinOuterRhoGap, kMaxOuterRho]. No default: choose it,
     /// e.g. outer_rho_through_height(R1, R2, half the box height).
     double outer_rho = std::numeric_limits<double>::quiet_NaN();
-    double speed = 1.0;       ///< V, intruder speed; U = −V (any finite)              [d/τ]
+    double speed = 1.0;  ///< V, intruder speed; U = −V (any finite)                    [d/τ]
     StokesForm form = StokesForm::exact;
     /// Throws ConfigError ("stokes_flow.outer_rho = 0.5: must be in [rho0 + 0.001, 100] ...").
     void validate() const;
@@ -136,10 +139,13 @@ struct StokesProfile {
 /// x = −c sinh ρ sin ϑ, y = c cosh ρ cos ϑ, c = sqrt(R1² − R2²), surface ρ0 = atanh(R2/R1):
 /// Ψ = U R1 g(ρ) cos ϑ with U = −V, so that Ψ = U y = −V y on ρ1 matches the perfect fluid's
 /// ψ → −V y. For StokesForm::exact, g = C f(ρ) (ERRATA). For StokesForm::raynor_table,
-/// g = A cosh ρ + B sinh ρ + C ρ cosh ρ + D (cosh³ρ + 6ρ² cosh ρ − 15ρ sinh ρ), the corrected
-/// table as printed; its value on ρ1 is g(ρ1) = sech ρ0 cosh ρ1 (checked numerically to rounding
-/// for every geometry tried), i.e. the table is already Ψ/(U R1), the same normalisation as the
-/// exact form, so both use the scale U R1 and coincide on ρ1 (Ψ = U y there).
+/// g = A cosh ρ + B sinh ρ + C ρ cosh ρ + D (cosh³ρ + 6ρ² cosh ρ − 15ρ sinh ρ), the
+/// corrected table. Its boundary values, found numerically (they hold to 1e-56 in 60-digit
+/// arithmetic for 200 random (ρ0, ρ1), so they are identities): g(ρ0) = g'(ρ0) = 0,
+/// g(ρ1) = sech ρ0 cosh ρ1, i.e. g cos ϑ = y/R1 on ρ1, and g''(ρ1) = g(ρ1). So the table already
+/// is Ψ/(U R1), the normalisation of the exact form: both use the scale U R1, no other factor,
+/// and coincide on ρ1 (Ψ = U y there). At paper geometry (ρ1 = 2.2) the table's Ψ exceeds the
+/// exact one by up to 8.5% of U y in between (the ratio Ψ/(U y) does not depend on ϑ).
 /// Defined on ρ0 <= ρ <= ρ1 (1e-12 slack); NaN elsewhere. Velocity and vorticity are analytic
 /// (chain rule through the conformal map, J² = ½ c² (cosh 2ρ − cos 2ϑ)).
 class StokesFlow {

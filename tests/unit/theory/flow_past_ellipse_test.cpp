@@ -23,7 +23,8 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 
-/// (R1, R2) pairs: the paper's 2:1, a slender 5:1, a near-circle, and (perfect fluid only) a circle.
+/// (R1, R2) pairs: the paper's 2:1, a slender 5:1, a near-circle, and (perfect fluid only) a
+/// circle.
 struct Shape {
     double r1;
     double r2;
@@ -93,7 +94,8 @@ TEST(PerfectFluid, SurfaceIsTheZeroStreamline) {
             EXPECT_NEAR(flow.stream_function(p), 0.0, 1e-12 * scale) << s.r1 << " " << t;
             EXPECT_NEAR(std::abs(flow.circle_plane(p)), flow.circle_radius(), 1e-12 * s.r1);
         }
-        // ... and only there: 10% outside, ψ is far from 0 (except on the x axis, ψ = 0 by symmetry).
+        // ... and only there: 10% outside, ψ is far from 0 (except on the x axis, ψ = 0 by
+        // symmetry).
         EXPECT_GT(std::abs(flow.stream_function({0.3 * s.r2, 1.1 * s.r1})), 0.01 * scale);
     }
 }
@@ -129,9 +131,9 @@ TEST(PerfectFluid, FarFieldIsUniformStreamPlusDipole) {
 
 TEST(PerfectFluid, StreamFunctionIsHarmonic) {
     // 5-point Laplacian, h = 1e-3 d: truncation ≲ 2e-6 V/R1 (largest 5% off the flanks, 1 d from a
-    // focus), rounding ~1e-7 V/R1; tolerance 1e-5 V/R1. The same stencil on a non-harmonic field of the same size (the Stokes Ψ around
-    // the same body) exceeds it by orders of magnitude, so a non-analytic ψ (a conj(), |ζ| or a
-    // Re/Im mix-up) would fail.
+    // focus), rounding ~1e-7 V/R1; tolerance 1e-5 V/R1. The same stencil on a non-harmonic field of
+    // the same size (the Stokes Ψ around the same body) exceeds it by orders of magnitude, so a
+    // non-analytic ψ (a conj(), |ζ| or a Re/Im mix-up) would fail.
     const Shape s = kEllipses[0];
     const double speed = 0.7, h = 1e-3;
     const PerfectFluidFlow flow = perfect(s, speed);
@@ -286,9 +288,9 @@ TEST(PerfectFluid, InsideTheBodyIsNaN) {
     const Shape s = kEllipses[0];
     const PerfectFluidFlow flow = perfect(s);
     const double focal = std::sqrt(s.r1 * s.r1 - s.r2 * s.r2);
-    for (Vec2 p : {Vec2{0.0, 0.0}, Vec2{0.0, 0.9 * focal}, Vec2{0.0, -0.9 * focal},
-                   Vec2{0.5 * s.r2, 0.5 * s.r1}, Vec2{-0.999999 * s.r2, 0.0},
-                   Vec2{0.0, 0.999999 * s.r1}}) {
+    for (Vec2 p :
+         {Vec2{0.0, 0.0}, Vec2{0.0, 0.9 * focal}, Vec2{0.0, -0.9 * focal},
+          Vec2{0.5 * s.r2, 0.5 * s.r1}, Vec2{-0.999999 * s.r2, 0.0}, Vec2{0.0, 0.999999 * s.r1}}) {
         EXPECT_TRUE(flow.inside_body(p)) << p.x << " " << p.y;
         EXPECT_TRUE(std::isnan(flow.stream_function(p)));
         EXPECT_TRUE(std::isnan(flow.velocity(p).x));
@@ -321,7 +323,8 @@ TEST(PerfectFluid, RejectsBadParameters) {
         PerfectFluidParams{7.5, 9.0, 1.0}.validate();
         FAIL() << "no throw";
     } catch (const ConfigError& e) {
-        EXPECT_EQ(std::string(e.what()), "perfect_fluid.semi_minor = 9: must be in (0, semi_major = 7.5]");
+        EXPECT_EQ(std::string(e.what()),
+                  "perfect_fluid.semi_minor = 9: must be in (0, semi_major = 7.5]");
     }
 }
 
@@ -380,7 +383,8 @@ TEST(StokesFlow, OuterBoundaryCarriesTheUniformStream) {
                 for (int i = 0; i < 64; ++i) {
                     const EllipticPoint e{rho1, 2.0 * kPi * (i + 0.5) / 64.0 - kPi};
                     const Vec2 p = flow.frame().to_cartesian(e);
-                    const double tol = 1e-12 * kSpeed * flow.frame().focal_length() * std::cosh(rho1);
+                    const double tol =
+                        1e-12 * kSpeed * flow.frame().focal_length() * std::cosh(rho1);
                     EXPECT_NEAR(flow.stream_function(e), -kSpeed * p.y, tol)
                         << stokes_form_name(form) << " rho1 = " << rho1;
                     EXPECT_NEAR(flow.stream_function(p), -kSpeed * p.y, tol);
@@ -400,14 +404,15 @@ TEST(StokesFlow, OuterBoundaryCarriesTheUniformStream) {
 
 /// Interior test points of the paper geometry with ρ1 = 2.2 (stencils of 0.1 d stay inside),
 /// off the x axis (where Ψ ∝ cos ϑ and all its even derivatives vanish by symmetry).
-const std::vector<Vec2> kInterior = {{5.0, 3.0}, {-6.0, 4.0}, {2.0, 10.0}, {8.0, 8.0},
+const std::vector<Vec2> kInterior = {{5.0, 3.0},   {-6.0, 4.0},  {2.0, 10.0},  {8.0, 8.0},
                                      {0.5, -14.0}, {10.0, -5.0}, {-3.0, -8.0}, {1.0, 9.0}};
 
 TEST(StokesFlow, ExactFormIsBiharmonicTableFormIsNot) {
     // ΔΔΨ by the 13-point stencil, Richardson-extrapolated from h = 0.1 d and 0.05 d (the O(h²)
-    // truncation, ~1e-3 |U|/R1³ at h = 0.05, cancels; rounding ~1e-7). The exact form stays below
-    // 1e-4 |U|/R1³; the table's D term gives 5e-2 … 2 |U|/R1³ at the same points (ERRATA: not
-    // biharmonic), so the check can fail.
+    // truncation, up to ~2e-3 |U|/R1³ at h = 0.05, cancels; what is left, O(h⁴) and rounding, is
+    // <= 4e-5 |U|/R1³ at these points). Tolerance for the exact form 2e-4 |U|/R1³. The table's D
+    // term gives 1.2e-2 … 3.4 |U|/R1³ at the same points (ERRATA: not biharmonic), asserted
+    // > 5e-3, so the check can fail.
     const Shape s = kEllipses[0];
     const double scale = kSpeed / (s.r1 * s.r1 * s.r1);
     const StokesFlow exact = stokes(s, 2.2, StokesForm::exact);
@@ -416,17 +421,18 @@ TEST(StokesFlow, ExactFormIsBiharmonicTableFormIsNot) {
     const auto psi_table = [&](Vec2 p) { return table.stream_function(p); };
     for (Vec2 p : kInterior) {
         ASSERT_LT(exact.frame().to_elliptic(p).rho, 2.2 - 0.05) << p.x << " " << p.y;
-        EXPECT_NEAR(bilaplacian_richardson(psi_exact, p, 0.1), 0.0, 1e-4 * scale)
+        EXPECT_NEAR(bilaplacian_richardson(psi_exact, p, 0.1), 0.0, 2e-4 * scale)
             << p.x << " " << p.y;
-        EXPECT_GT(std::abs(bilaplacian_richardson(psi_table, p, 0.1)), 1e-2 * scale)
+        EXPECT_GT(std::abs(bilaplacian_richardson(psi_table, p, 0.1)), 5e-3 * scale)
             << p.x << " " << p.y;
     }
 }
 
 TEST(StokesFlow, VorticityIsMinusLaplacianAndHarmonicOnlyForTheExactForm) {
     // ω = −ΔΨ (analytic) against the 5-point FD Laplacian of Ψ (h = 1e-3 d, tolerance
-    // 1e-5 |U|/R1²), both forms. Then Δω = −ΔΔΨ by 5-point FD of the analytic ω (h = 1e-3 d):
-    // < 1e-5 |U|/R1³ for the exact form, > 1e-2 |U|/R1³ for the table form.
+    // 1e-5 |U|/R1²; observed <= 8e-7), both forms. Then Δω = −ΔΔΨ by 5-point FD of the analytic
+    // ω (h = 1e-3 d): < 1e-5 |U|/R1³ for the exact form (observed <= 6e-7), > 5e-3 |U|/R1³ for
+    // the table form (observed >= 1.2e-2).
     // Mutants: a wrong g'' − g (e.g. the D term's h'' − h), a J² without the ½.
     const Shape s = kEllipses[0];
     const double h = 1e-3;
@@ -437,11 +443,12 @@ TEST(StokesFlow, VorticityIsMinusLaplacianAndHarmonicOnlyForTheExactForm) {
         for (Vec2 p : kInterior) {
             EXPECT_NEAR(flow.vorticity(p), -laplacian_fd(psi, p, h), 1e-5 * kSpeed / (s.r1 * s.r1))
                 << stokes_form_name(form) << " " << p.x << " " << p.y;
-            const double lap_omega = std::abs(laplacian_fd(omega, p, h)) * s.r1 * s.r1 * s.r1 / kSpeed;
+            const double lap_omega =
+                std::abs(laplacian_fd(omega, p, h)) * s.r1 * s.r1 * s.r1 / kSpeed;
             if (form == StokesForm::exact)
                 EXPECT_LT(lap_omega, 1e-5) << p.x << " " << p.y;
             else
-                EXPECT_GT(lap_omega, 1e-2) << p.x << " " << p.y;
+                EXPECT_GT(lap_omega, 5e-3) << p.x << " " << p.y;
         }
     }
 }
@@ -495,11 +502,10 @@ TEST(StokesFlow, MirrorSymmetries) {
 RaynorTableCoefficients literal_table(double r0, double r1, double a_lead) {
     using std::cosh, std::sinh, std::tanh;
     const double den = cosh(r1) * sinh(r1) - 2.0 / tanh(r1) + 3.0 * r1;
-    const double bracket =
-        1.0 - 0.25 *
-                  (2.0 * cosh(r0) * sinh(r0) + 15.0 * r0 * tanh(r0) * tanh(r0) - 3.0 * r0 -
-                   15.0 * tanh(r0)) /
-                  den;
+    const double bracket = 1.0 - 0.25 *
+                                     (2.0 * cosh(r0) * sinh(r0) + 15.0 * r0 * tanh(r0) * tanh(r0) -
+                                      3.0 * r0 - 15.0 * tanh(r0)) /
+                                     den;
     RaynorTableCoefficients t;
     t.K = r1 - r0 -
           0.25 *
@@ -507,10 +513,11 @@ RaynorTableCoefficients literal_table(double r0, double r1, double a_lead) {
                15.0 * (r1 * tanh(r1) - r0 * tanh(r0))) /
               den -
           cosh(r0) * cosh(r0) * (tanh(r1) - tanh(r0)) * bracket;
-    t.A = (sinh(r0) * bracket -
-           (1.0 / cosh(r0)) *
-               (a_lead - 0.25 * (cosh(r0) * cosh(r0) + 6.0 * r0 * r0 - 15.0 * r0 * tanh(r0)) / den)) /
-          t.K;
+    t.A =
+        (sinh(r0) * bracket -
+         (1.0 / cosh(r0)) *
+             (a_lead - 0.25 * (cosh(r0) * cosh(r0) + 6.0 * r0 * r0 - 15.0 * r0 * tanh(r0)) / den)) /
+        t.K;
     t.B = -cosh(r0) * bracket / t.K;
     t.C = 1.0 / (cosh(r0) * t.K);
     t.D = -0.25 / (cosh(r0) * t.K * den);
@@ -543,7 +550,8 @@ TEST(StokesTable, CoefficientsMatchTheLiteralTableAndAReference) {
         for (double rho1 : outer_rhos(rho0_of(s))) {
             const RaynorTableCoefficients a = raynor_table_coefficients(rho0_of(s), rho1);
             const RaynorTableCoefficients b = literal_table(rho0_of(s), rho1, rho0_of(s));
-            for (auto [x, y] : {std::pair{a.K, b.K}, {a.A, b.A}, {a.B, b.B}, {a.C, b.C}, {a.D, b.D}})
+            for (auto [x, y] :
+                 {std::pair{a.K, b.K}, {a.A, b.A}, {a.B, b.B}, {a.C, b.C}, {a.D, b.D}})
                 EXPECT_NEAR(x, y, 1e-11 * std::max(1.0, std::abs(y))) << rho1;
         }
 }
@@ -603,17 +611,20 @@ TEST(StokesTable, FiniteThroughTheRootOfDen) {
     const RaynorTableCoefficients above = raynor_table_coefficients(rho0, root + 1e-9);
     EXPECT_GT(std::abs(below.K), 1e6);
     EXPECT_LT(below.K * above.K, 0.0);
-    for (auto [x, y, z] : {std::tuple{below.A, at.A, above.A}, {below.B, at.B, above.B},
-                           {below.C, at.C, above.C}, {below.D, at.D, above.D}}) {
+    for (auto [x, y, z] : {std::tuple{below.A, at.A, above.A},
+                           {below.B, at.B, above.B},
+                           {below.C, at.C, above.C},
+                           {below.D, at.D, above.D}}) {
         EXPECT_TRUE(std::isfinite(y));
         EXPECT_NEAR(x, y, 1e-6 * std::max(1.0, std::abs(y)));
         EXPECT_NEAR(z, y, 1e-6 * std::max(1.0, std::abs(y)));
     }
 }
 
-TEST(StokesTable, ApproximatesTheExactFormWithinTwentyPercent) {
-    // Documented size of the approximation (paper geometry, ρ1 = 2.2): the table's Ψ lies above
-    // the exact one inside the domain but within 20% of U y; equal on both boundaries.
+TEST(StokesTable, ApproximatesTheExactFormWithinTwelvePercent) {
+    // Documented size of the approximation (paper geometry, ρ1 = 2.2, front-back axis ϑ = 0):
+    // the table's Ψ lies above the exact one inside the domain, by at most 8.5% of U y (asserted
+    // in (5%, 12%)); both vanish on ρ0 and equal U y on ρ1.
     const Shape s = kEllipses[0];
     const StokesFlow exact = stokes(s, 2.2, StokesForm::exact);
     const StokesFlow table = stokes(s, 2.2, StokesForm::raynor_table);
@@ -621,12 +632,12 @@ TEST(StokesTable, ApproximatesTheExactFormWithinTwentyPercent) {
     for (double frac = 0.05; frac < 1.0; frac += 0.05) {
         const EllipticPoint e{rho0_of(s) + frac * (2.2 - rho0_of(s)), 0.0};
         const double uy = -kSpeed * exact.frame().to_cartesian(e).y;
-        worst = std::max(worst, std::abs(table.stream_function(e) - exact.stream_function(e)) /
-                                    std::abs(uy));
+        worst = std::max(
+            worst, std::abs(table.stream_function(e) - exact.stream_function(e)) / std::abs(uy));
         EXPECT_GT(table.stream_function(e) / uy, exact.stream_function(e) / uy);
     }
-    EXPECT_LT(worst, 0.2);
-    EXPECT_GT(worst, 0.01);
+    EXPECT_LT(worst, 0.12);
+    EXPECT_GT(worst, 0.05);
 }
 
 TEST(StokesFlow, OuterRhoThroughHalfHeight) {
@@ -664,7 +675,8 @@ TEST(StokesFlow, OutsideTheDomainIsNaN) {
             EXPECT_TRUE(std::isfinite(flow.vorticity(p)));
         }
         EXPECT_TRUE(std::isnan(flow.stream_function(EllipticPoint{2.0 + 1e-9, 0.0})));
-        EXPECT_TRUE(std::isnan(flow.stream_function(EllipticPoint{flow.frame().surface_rho() - 1e-9, 0.0})));
+        EXPECT_TRUE(std::isnan(
+            flow.stream_function(EllipticPoint{flow.frame().surface_rho() - 1e-9, 0.0})));
     }
     EXPECT_EQ(stokes_form_name(StokesForm::exact), "exact");
     EXPECT_EQ(stokes_form_name(StokesForm::raynor_table), "raynor_table");
@@ -676,7 +688,8 @@ TEST(StokesFlow, RejectsBadParameters) {
         EXPECT_THROW(StokesFlow{p}, ConfigError);
     };
     const double rho0 = 0.5 * std::log(3.0);
-    rejects(StokesFlowParams{});  // outer_rho has no default
+    // outer_rho has no default
+    rejects(StokesFlowParams{});
     rejects({7.5, 7.5, 2.0, 1.0, StokesForm::exact});  // circle: no elliptic frame
     rejects({7.5, 8.0, 2.0, 1.0, StokesForm::exact});
     rejects({7.5, 0.0, 2.0, 1.0, StokesForm::exact});
@@ -685,8 +698,8 @@ TEST(StokesFlow, RejectsBadParameters) {
     rejects({7.5, 3.75, kMaxOuterRho + 1.0, 1.0, StokesForm::exact});
     rejects({7.5, 3.75, 2.0, std::numeric_limits<double>::quiet_NaN(), StokesForm::exact});
     rejects({7.5, 3.75, 2.0, 1.0, static_cast<StokesForm>(7)});
-    EXPECT_NO_THROW(StokesFlow(StokesFlowParams{7.5, 3.75, rho0 + kMinOuterRhoGap, 1.0,
-                                                StokesForm::raynor_table}));
+    EXPECT_NO_THROW(StokesFlow(
+        StokesFlowParams{7.5, 3.75, rho0 + kMinOuterRhoGap, 1.0, StokesForm::raynor_table}));
     EXPECT_THROW(stokes_exact_coefficient(rho0, rho0), ConfigError);
     EXPECT_THROW(raynor_table_coefficients(0.0, 2.0), ConfigError);
     EXPECT_THROW(raynor_table_coefficients(rho0, std::numeric_limits<double>::infinity()),
@@ -695,7 +708,8 @@ TEST(StokesFlow, RejectsBadParameters) {
         StokesFlowParams{}.validate();
         FAIL() << "no throw";
     } catch (const ConfigError& e) {
-        EXPECT_EQ(std::string(e.what()).rfind("stokes_flow.outer_rho = nan: must be in [rho0 + ", 0), 0u)
+        EXPECT_EQ(
+            std::string(e.what()).rfind("stokes_flow.outer_rho = nan: must be in [rho0 + ", 0), 0u)
             << e.what();
     }
 }

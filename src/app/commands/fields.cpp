@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: MIT
+// `graindrag fields RUN_DIR`: streamlines against theory, surface stresses, their Fourier
+// components and the Airy fit, from the fields a run wrote (paper Secs. 3.3–3.4; app layer).
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "csv_table.hpp"
+#include "graindrag/analysis/airy_fit.hpp"
+#include "graindrag/analysis/coarse_grain.hpp"
+#include "graindrag/analysis/streamlines.hpp"
+#include "graindrag/core/error.hpp"
+#include "graindrag/theory/airy_ellipse.hpp"
+#include "graindrag/theory/elliptic_coordinates.hpp"
+#include "graindrag/theory/flow_past_ellipse.hpp"
+#include "run_directory.hpp"
+
+namespace graindrag::app {
+namespace {
+namespace fs = std::filesystem;
+
+/// The time-averaged fields of fields/fields.csv on their grid.
+struct GridFields {
+    analysis::FieldGrid grid;
+    std::vector<double> density, velocity_x, velocity_y, stress_xx, stress_xy, stress_yy;
+};
+
+GridFields read_fields(const fs::path& dir, const nlohmann::json& meta) {
+    const CsvColumns t = read_csv_columns(dir / "fields.csv");
+    GridFields f;
+    const auto& g = meta.at("grid");
+    f.grid = {g.at("x0").get<double>(), g.at("y0").get<double>(), g.at("spacing").get<double>(),
+              g.at("nx").get<std::size_t>(), g.at("ny").get<std::size_t>()};
+    if (t.rows() != f.grid.size())
+        throw IoError(fmt::format("{}: {} rows for a {}×{} grid", (dir / "fields.csv").string(), t.rows(), f.grid.nx, f.grid.ny));
+    f.density = t["density"];
+    f.velocity_x = t["velocity_x"];
+    f.velocity_y = t["velocity_y"];
+    f.stress_xx = t["stress_xx"];
+    f.stress_xy = t["stress_xy"];
+    f.stress_yy = t["stress_yy"];
+    return f;
+}
+
+/// Mean intruder speed over the sampled steps (timeseries.csv), the V of the theories.
+double mean_speed(const fs::path& run_dir, std::uint64_t first, std::uint64_t last) {
+    const CsvColumns ts = read_csv_columns(run_dir / "timeseries.csv");
+    const auto& step = ts["step"];
+    const auto& vx = ts["vx"];
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t r = 0; r < ts.rows(); ++r)
+        if (step[r] >= static_cast<double>(first) && step[r] <= static_cast<double>(last)) {
+            sum += vx[r];
+            ++n;
+        }
+    return n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// x²/R2² + y²/R1² < 1: inside the intruder in the fields' frame (major axis along y).
+bool inside_ellipse(Vec2 p, double r1, double r2) { return p.x * p.x / (r2 * r2) + p.y * p.y / (r1 * r1) < 1.0; }
+
+}  // namespace
+
+int fields_command(const FieldsOptions& opt) {
+    const fs::path run = opt.run, dir = run / "fields";
+    if (!fs::exists(dir / "fields.json"))
+        throw ConfigError(fmt::format("{}: no fields/fields.json; run with --set fields.enabled=true first", run.string()));
+    const nlohmann::json meta = read_json(dir / "fields.json");
+    if (!meta.at("intruder").get<bool>())
+        throw ConfigError(fmt::format("{}: the run has no intruder; the surface and streamline analysis needs one", run.string()));
+    const double r1 = meta.at("semi_major").get<double>(), r2 = meta.at("semi_minor").get<double>();
+    const double drag = meta.at("drag_force").get<double>();
+    const GridFields f = read_fields(dir, meta);
+    const analysis::FieldGrid& g = f.grid;
+    const double speed = mean_speed(run, meta.at("first_sample_step").get<std::uint64_t>(),
+                                    meta.at("last_sample_step").get<std::uint64_t>());
+    const nlohmann::json manifest = read_json(run / "manifest.json");
+    const double half_height = 0.5 * manifest.at("box").at(1).get<double>();
+    nlohmann::json summary{{"mean_speed", speed}, {"drag_force", drag}, {"semi_major", r1}, {"semi_minor", r2}};
+
+    // 1. Streamlines (paper Fig. 5): the simulation's time-averaged flow in the intruder's frame,
+    // the perfect fluid and the Stokes flows, each traced from the same upstream seeds.
+    {
+        double max_density = 0.0;
+        for (double rho : f.density) max_density = std::max(max_density, rho);
+        const double min_density = opt.min_density_fraction * max_density;
+        const analysis::VelocityField simulation = [&](Vec2 p) -> std::optional<Vec2> {
+            if (inside_ellipse(p, r1, r2)) return std::nullopt;
+            const double rho = analysis::interpolate(g, f.density, p);
+            if (!(rho >= min_density)) return std::nullopt;
+            return Vec2{analysis::interpolate(g, f.velocity_x, p), analysis::interpolate(g, f.velocity_y, p)};
+        };
+        const Vec2 hi = g.node(g.nx - 1, g.ny - 1);
+        const auto in_grid = [&](Vec2 p) { return p.x >= g.x0 && p.x <= hi.x && p.y >= g.y0 && p.y <= hi.y; };
+        const double v = std::isfinite(speed) && speed != 0.0 ? speed : 1.0;
+        const theory::PerfectFluidFlow perfect({r1, r2, v});
+        const analysis::VelocityField perfect_field = [&](Vec2 p) -> std::optional<Vec2> {
+            if (!in_grid(p) || perfect.inside_body(p)) return std::nullopt;
+            return perfect.velocity(p);
+        };
+        std::vector<std::pair<std::string, analysis::VelocityField>> sources{{"simulation", simulation},
+                                                                            {"perfect_fluid", perfect_field}};
+        std::optional<theory::StokesFlow> stokes_exact, stokes_table;
+        if (r2 < r1 && half_height > r1) {
+            const double rho1 = theory::outer_rho_through_height(r1, r2, half_height);
+            stokes_exact.emplace(theory::StokesFlowParams{r1, r2, rho1, v, theory::StokesForm::exact});
+            stokes_table.emplace(theory::StokesFlowParams{r1, r2, rho1, v, theory::StokesForm::raynor_table});
+            summary["stokes_outer_rho"] = rho1;
+            for (auto* flow : {&*stokes_exact, &*stokes_table}) {
+                const theory::StokesFlow* fl = flow;
+                sources.emplace_back(std::string("stokes_") + std::string(theory::stokes_form_name(fl->params().form)),
+                                     [fl, in_grid](Vec2 p) -> std::optional<Vec2> {
+                                         if (!in_grid(p)) return std::nullopt;
+                                         const Vec2 u = fl->velocity(p);
+                                         if (!std::isfinite(u.x) || !std::isfinite(u.y)) return std::nullopt;
+                                         return u;
+                                     });
+            }
+        }
+        std::ofstream os(dir / "streamlines.csv");
+        os << "source,line,seed_y,x,y\n";
+        const double seed_x = hi.x - opt.seed_inset;
+        const double span = r1 + opt.seed_reach;
+        int line = 0;
+        for (double y0 = -span; y0 <= span + 1e-9; y0 += opt.seed_spacing, ++line)
+            for (const auto& [name, field] : sources)
+                for (const Vec2 p : analysis::trace_streamline(field, {seed_x, y0}, {opt.streamline_step, 4.0 * (hi.x - g.x0), 1e-12}))
+                    os << fmt::format("{},{},{:.6g},{:.9g},{:.9g}\n", name, line, y0, p.x, p.y);
+        if (!os) throw IoError(fmt::format("{}: write failed", (dir / "streamlines.csv").string()));
+        summary["streamline_seeds"] = line;
+        summary["streamline_min_density"] = min_density;
+    }
+
+    // The conformal map of the perfect fluid (paper Fig. 4): circles |ζ| = r >= c (kind 0; the
+    // body r = c is kind 2) and rays arg ζ = const (kind 1) in the ζ plane, and their images
+    // z = ζ − a²/ζ.
+    {
+        const theory::PerfectFluidFlow map({r1, r2, 1.0});
+        const double c = map.circle_radius(), a2 = map.map_parameter() * map.map_parameter();
+        std::ofstream os(dir / "mapping.csv");
+        os << "curve,kind,zeta_re,zeta_im,z_re,z_im\n";
+        int curve = 0;
+        const auto emit = [&](int kind, std::complex<double> zeta) {
+            const std::complex<double> z = zeta - a2 / zeta;
+            os << fmt::format("{},{},{:.9g},{:.9g},{:.9g},{:.9g}\n", curve, kind, zeta.real(), zeta.imag(), z.real(), z.imag());
+        };
+        for (const double r : {1.0, 1.25, 1.5, 2.0, 2.5}) {
+            for (int k = 0; k <= 256; ++k) emit(r == 1.0 ? 2 : 0, std::polar(r * c, 2.0 * std::numbers::pi * k / 256));
+            ++curve;
+        }
+        for (int ray = 0; ray < 16; ++ray) {
+            for (int k = 0; k <= 64; ++k) emit(1, std::polar(c * (1.0 + 1.5 * k / 64.0), 2.0 * std::numbers::pi * ray / 16));
+            ++curve;
+        }
+        if (!os) throw IoError(fmt::format("{}: write failed", (dir / "mapping.csv").string()));
+    }
+
+    // 2. Stresses on the surface (paper Fig. 6), normalised σ̃ = σ/(F_drag/(π d)), at the K
+    // front angles ϑ'_k = 2πk/K (ϑ' = ϑ + π/2, 0 at the front), on the surface ρ0 or on the
+    // confocal ellipse `surface_offset` further out along x; their Fourier components (Fig. 7)
+    // and the Airy fit M X = Σ_surf (Sec. 3.4), evaluated on the grid (Fig. 8).
+    if (r2 < r1) {
+        const theory::EllipticFrame frame(r1, r2);
+        const double rho = std::asinh((r2 + opt.surface_offset) / frame.focal_length());
+        const double scale = std::numbers::pi / drag;  // 1/(F_drag/(π d)), d = 1
+        const int K = static_cast<int>(opt.surface_samples);
+        const std::vector<double> angles = analysis::surface_sample_angles(K);
+        std::vector<double> s_rr(angles.size()), s_rt(angles.size()), s_tt(angles.size());
+        // The net force the grains exert across the sampled ellipse, ∮ σ̃·e_ρ J dϑ' (π when it
+        // balances the drag; less where the kernel reaches into the intruder).
+        Vec2 traction{};
+        for (std::size_t k = 0; k < angles.size(); ++k) {
+            const theory::EllipticPoint e = theory::point_at_front_angle(rho, angles[k]);
+            const Vec2 p = frame.to_cartesian(e);
+            const SymTensor2 sigma{analysis::interpolate(g, f.stress_xx, p), analysis::interpolate(g, f.stress_xy, p),
+                                   analysis::interpolate(g, f.stress_yy, p)};
+            if (!std::isfinite(sigma.xx) || !std::isfinite(sigma.xy) || !std::isfinite(sigma.yy))
+                throw ConfigError(fmt::format("{}: the surface point ({:.3g}, {:.3g}) lies outside the fields' grid; "
+                                              "rerun with larger fields.half_width_x/y", run.string(), p.x, p.y));
+            const theory::EllipticStress es = frame.to_elliptic(sigma, e);
+            s_rr[k] = scale * es.rr;
+            s_rt[k] = scale * es.rt;
+            s_tt[k] = scale * es.tt;
+            const Vec2 er = frame.rho_direction(e), et = perp(er);
+            traction += (std::sqrt(frame.jacobian_squared(e)) * 2.0 * std::numbers::pi / K) * (s_rr[k] * er + s_rt[k] * et);
+        }
+        const analysis::AiryFit fit = analysis::fit_airy_stress(frame, s_rr, s_rt, s_tt, {opt.max_harmonic, rho});
+        {
+            std::ofstream os(dir / "surface.csv");
+            os << "theta_prime,x,y,sigma_rr,sigma_rt,sigma_tt,airy_rr,airy_rt,airy_tt\n";
+            // Rows in ϑ' ∈ [−π, π) (the back first, as the paper plots it): the samples from K/2 on.
+            for (std::size_t r = 0; r < angles.size(); ++r) {
+                const std::size_t k = (r + angles.size() / 2) % angles.size();
+                const theory::EllipticPoint e = theory::point_at_front_angle(rho, angles[k]);
+                const Vec2 p = frame.to_cartesian(e);
+                const theory::EllipticStress a = analysis::fitted_elliptic_stress(fit, e);
+                const double tp = angles[k] >= std::numbers::pi ? angles[k] - 2.0 * std::numbers::pi : angles[k];
+                os << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", tp, p.x, p.y, s_rr[k],
+                                  s_rt[k], s_tt[k], a.rr, a.rt, a.tt);
+            }
+            if (!os) throw IoError(fmt::format("{}: write failed", (dir / "surface.csv").string()));
+        }
+        {
+            std::ofstream os(dir / "fourier.csv");
+            os << "n,a_rr,b_rr,a_rt,b_rt,a_tt,b_tt,fit_a_rr,fit_b_rt,fit_a_tt\n";
+            for (int n = 0; n <= opt.max_harmonic; ++n)
+                os << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", n,
+                                  fit.measured.rr.a[n], fit.measured.rr.b[n], fit.measured.rt.a[n], fit.measured.rt.b[n],
+                                  fit.measured.tt.a[n], fit.measured.tt.b[n], fit.fitted.rr.a[n], fit.fitted.rt.b[n],
+                                  fit.fitted.tt.a[n]);
+            if (!os) throw IoError(fmt::format("{}: write failed", (dir / "fourier.csv").string()));
+        }
+        {
+            std::ofstream os(dir / "airy_field.csv");
+            os << "x,y,measured_xx,measured_xy,measured_yy,airy_xx,airy_xy,airy_yy\n";
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            for (std::size_t l = 0; l < g.ny; ++l)
+                for (std::size_t k = 0; k < g.nx; ++k) {
+                    const Vec2 p = g.node(k, l);
+                    const std::size_t n = l * g.nx + k;
+                    const bool outside = !inside_ellipse(p, r1, r2);
+                    const SymTensor2 a = outside ? analysis::fitted_cartesian_stress(fit, p) : SymTensor2{nan, nan, nan};
+                    const double m = outside ? scale : nan;
+                    os << fmt::format("{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", p.x, p.y,
+                                      m * f.stress_xx[n], m * f.stress_xy[n], m * f.stress_yy[n], a.xx, a.xy, a.yy);
+                }
+            if (!os) throw IoError(fmt::format("{}: write failed", (dir / "airy_field.csv").string()));
+        }
+        nlohmann::json coefficients;
+        for (const theory::AiryTerm t : theory::kAiryTerms)
+            coefficients[std::string(theory::airy_term_name(t))] = fit.coefficients[theory::airy_term_index(t)];
+        summary["airy"] = {{"coefficients", coefficients},
+                           {"surface_rho", rho},
+                           {"surface_offset", opt.surface_offset},
+                           {"samples", K},
+                           {"condition_number", fit.condition_number},
+                           {"unused_residual_rms", fit.unused_residual_rms},
+                           {"unused_residual_max", fit.unused_residual_max},
+                           {"unused_measured_rms", fit.unused_measured_rms},
+                           {"profile_residual_rms", fit.profile_residual_rms},
+                           {"contour_force_x_over_pi", fit.contour_force_x / std::numbers::pi}};
+        summary["surface_traction_over_pi"] = {traction.x / std::numbers::pi, traction.y / std::numbers::pi};
+    }
+    write_json(dir / "analysis.json", summary);
+    fmt::print("fields: streamlines.csv, mapping.csv, surface.csv, fourier.csv, airy_field.csv, analysis.json written to {}\n", dir.string());
+    return 0;
+}
+
+}  // namespace graindrag::app
