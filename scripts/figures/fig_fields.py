@@ -68,11 +68,13 @@ def fig_surface(fields, out):
         ax.plot(s["theta_prime"], s["sigma_" + key], ls, color="k", lw=1.2, label=label)
         if "airy_" + key in s:
             ax.plot(s["theta_prime"], s["airy_" + key], ls, color="C3", lw=0.8)
+        if "ls_" + key in s:
+            ax.plot(s["theta_prime"], s["ls_" + key], ls, color="C0", lw=0.8)
     ax.set_xlabel(r"$\vartheta' = \vartheta + \pi/2$ (0: front)")
     ax.set_ylabel(r"$\sigma / (F_{\rm drag}/\pi d)$")
     ax.set_xticks([-np.pi, -np.pi / 2, 0, np.pi / 2, np.pi])
     ax.set_xticklabels([r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"])
-    ax.legend(fontsize=7, title="black: measured, red: Airy fit", title_fontsize=6)
+    ax.legend(fontsize=7, title="black: measured, red: Airy fit (paper), blue: least squares", title_fontsize=6)
     save(fig, os.path.join(out, "fig06_surface_stress.png"))
 
 
@@ -93,9 +95,10 @@ def fig_shear(fields, meta, out):
     a = read_csv(os.path.join(fields, "airy_field.csv"))
     xs, ys = np.unique(a["x"]), np.unique(a["y"])
     shape = (len(ys), len(xs))
-    fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.8), sharey=True)
+    fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.8), sharey=True)
     vmax = np.nanpercentile(np.abs(a["measured_xy"]), 99)
-    for ax, key, title in ((axes[0], "measured_xy", "simulation"), (axes[1], "airy_xy", "Airy fit")):
+    for ax, key, title in ((axes[0], "measured_xy", "simulation"), (axes[1], "airy_xy", "Airy fit (paper: $\\Sigma_{\\rm surf}$)"),
+                           (axes[2], "ls_xy", "Airy fit (least squares)")):
         ax.grid(False)
         v = np.abs(a[key]).reshape(shape)
         im = ax.pcolormesh(xs, ys, v, shading="auto", vmin=0, vmax=vmax, cmap="viridis")

@@ -193,19 +193,24 @@ int fields_command(const FieldsOptions& opt) {
             const Vec2 er = frame.rho_direction(e), et = perp(er);
             traction += (std::sqrt(frame.jacobian_squared(e)) * 2.0 * std::numbers::pi / K) * (s_rr[k] * er + s_rt[k] * et);
         }
-        const analysis::AiryFit fit = analysis::fit_airy_stress(frame, s_rr, s_rt, s_tt, {opt.max_harmonic, rho});
+        // The paper's fit (Σ_surf exactly) and the least-squares one over the whole profiles.
+        const analysis::AiryFit fit =
+            analysis::fit_airy_stress(frame, s_rr, s_rt, s_tt, {opt.max_harmonic, rho, analysis::AiryFitMethod::paper});
+        const analysis::AiryFit fit_ls = analysis::fit_airy_stress(
+            frame, s_rr, s_rt, s_tt, {opt.max_harmonic, rho, analysis::AiryFitMethod::least_squares});
         {
             std::ofstream os(dir / "surface.csv");
-            os << "theta_prime,x,y,sigma_rr,sigma_rt,sigma_tt,airy_rr,airy_rt,airy_tt\n";
+            os << "theta_prime,x,y,sigma_rr,sigma_rt,sigma_tt,airy_rr,airy_rt,airy_tt,ls_rr,ls_rt,ls_tt\n";
             // Rows in ϑ' ∈ [−π, π) (the back first, as the paper plots it): the samples from K/2 on.
             for (std::size_t r = 0; r < angles.size(); ++r) {
                 const std::size_t k = (r + angles.size() / 2) % angles.size();
                 const theory::EllipticPoint e = theory::point_at_front_angle(rho, angles[k]);
                 const Vec2 p = frame.to_cartesian(e);
                 const theory::EllipticStress a = analysis::fitted_elliptic_stress(fit, e);
+                const theory::EllipticStress b = analysis::fitted_elliptic_stress(fit_ls, e);
                 const double tp = angles[k] >= std::numbers::pi ? angles[k] - 2.0 * std::numbers::pi : angles[k];
-                os << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", tp, p.x, p.y, s_rr[k],
-                                  s_rt[k], s_tt[k], a.rr, a.rt, a.tt);
+                os << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", tp,
+                                  p.x, p.y, s_rr[k], s_rt[k], s_tt[k], a.rr, a.rt, a.tt, b.rr, b.rt, b.tt);
             }
             if (!os) throw IoError(fmt::format("{}: write failed", (dir / "surface.csv").string()));
         }
@@ -221,7 +226,7 @@ int fields_command(const FieldsOptions& opt) {
         }
         {
             std::ofstream os(dir / "airy_field.csv");
-            os << "x,y,measured_xx,measured_xy,measured_yy,airy_xx,airy_xy,airy_yy\n";
+            os << "x,y,measured_xx,measured_xy,measured_yy,airy_xx,airy_xy,airy_yy,ls_xx,ls_xy,ls_yy\n";
             const double nan = std::numeric_limits<double>::quiet_NaN();
             for (std::size_t l = 0; l < g.ny; ++l)
                 for (std::size_t k = 0; k < g.nx; ++k) {
@@ -229,25 +234,32 @@ int fields_command(const FieldsOptions& opt) {
                     const std::size_t n = l * g.nx + k;
                     const bool outside = !inside_ellipse(p, r1, r2);
                     const SymTensor2 a = outside ? analysis::fitted_cartesian_stress(fit, p) : SymTensor2{nan, nan, nan};
+                    const SymTensor2 b = outside ? analysis::fitted_cartesian_stress(fit_ls, p) : SymTensor2{nan, nan, nan};
                     const double m = outside ? scale : nan;
-                    os << fmt::format("{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", p.x, p.y,
-                                      m * f.stress_xx[n], m * f.stress_xy[n], m * f.stress_yy[n], a.xx, a.xy, a.yy);
+                    os << fmt::format("{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", p.x,
+                                      p.y, m * f.stress_xx[n], m * f.stress_xy[n], m * f.stress_yy[n], a.xx, a.xy, a.yy,
+                                      b.xx, b.xy, b.yy);
                 }
             if (!os) throw IoError(fmt::format("{}: write failed", (dir / "airy_field.csv").string()));
         }
-        nlohmann::json coefficients;
-        for (const theory::AiryTerm t : theory::kAiryTerms)
-            coefficients[std::string(theory::airy_term_name(t))] = fit.coefficients[theory::airy_term_index(t)];
-        summary["airy"] = {{"coefficients", coefficients},
-                           {"surface_rho", rho},
-                           {"surface_offset", opt.surface_offset},
-                           {"samples", K},
-                           {"condition_number", fit.condition_number},
-                           {"unused_residual_rms", fit.unused_residual_rms},
-                           {"unused_residual_max", fit.unused_residual_max},
-                           {"unused_measured_rms", fit.unused_measured_rms},
-                           {"profile_residual_rms", fit.profile_residual_rms},
-                           {"contour_force_x_over_pi", fit.contour_force_x / std::numbers::pi}};
+        const auto describe = [&](const analysis::AiryFit& a) {
+            nlohmann::json coefficients;
+            for (const theory::AiryTerm t : theory::kAiryTerms)
+                coefficients[std::string(theory::airy_term_name(t))] = a.coefficients[theory::airy_term_index(t)];
+            return nlohmann::json{{"coefficients", coefficients},
+                                  {"surface_rho", rho},
+                                  {"surface_offset", opt.surface_offset},
+                                  {"samples", K},
+                                  {"condition_number", a.condition_number},
+                                  {"design_condition_number", a.design_condition_number},
+                                  {"unused_residual_rms", a.unused_residual_rms},
+                                  {"unused_residual_max", a.unused_residual_max},
+                                  {"unused_measured_rms", a.unused_measured_rms},
+                                  {"profile_residual_rms", a.profile_residual_rms},
+                                  {"contour_force_x_over_pi", a.contour_force_x / std::numbers::pi}};
+        };
+        summary["airy"] = describe(fit);
+        summary["airy_least_squares"] = describe(fit_ls);
         summary["surface_traction_over_pi"] = {traction.x / std::numbers::pi, traction.y / std::numbers::pi};
     }
     write_json(dir / "analysis.json", summary);

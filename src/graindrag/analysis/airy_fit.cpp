@@ -235,8 +235,41 @@ AiryFit fit_airy_stress(const theory::EllipticFrame& frame, std::span<const doub
     require(std::isfinite(fit.condition_number) && fit.condition_number < 1e12, "airy_fit: cond(M)",
             fit.condition_number,
             "M is singular at this rho; choose the surface ρ0 or another ellipse");
-    const Eigen::Matrix<double, kAiryTermCount, 1> x = m.fullPivLu().solve(sigma_surf);
-    for (int i = 0; i < kAiryTermCount; ++i) fit.coefficients[as_index(i)] = x(i);
+    fit.method = options.method;
+    if (options.method == AiryFitMethod::paper) {
+        const Eigen::Matrix<double, kAiryTermCount, 1> x = m.fullPivLu().solve(sigma_surf);
+        for (int i = 0; i < kAiryTermCount; ++i) fit.coefficients[as_index(i)] = x(i);
+    } else {
+        // Design matrix: row (component c, sample k) holds σ of each basis term there, i.e.
+        // J⁴/c² σ of the term divided by J⁴/c² at the sample.
+        const std::vector<double> angles = surface_sample_angles(k);
+        const auto rows = static_cast<Eigen::Index>(3 * angles.size());
+        Eigen::MatrixXd a(rows, kAiryTermCount);
+        Eigen::VectorXd b(rows);
+        for (std::size_t i = 0; i < angles.size(); ++i) {
+            const theory::EllipticPoint p = theory::point_at_front_angle(rho, angles[i]);
+            const double inv_scale = 1.0 / theory::scaled_stress_factor(frame, p);
+            const auto r = static_cast<Eigen::Index>(3 * i);
+            b(r) = sigma_rr[i];
+            b(r + 1) = sigma_rt[i];
+            b(r + 2) = sigma_tt[i];
+            for (AiryTerm term : theory::kAiryTerms) {
+                const EllipticStress e = theory::airy_basis_scaled_stress(term, p);
+                const int col = theory::airy_term_index(term);
+                a(r, col) = inv_scale * e.rr;
+                a(r + 1, col) = inv_scale * e.rt;
+                a(r + 2, col) = inv_scale * e.tt;
+            }
+        }
+        const Eigen::JacobiSVD<Eigen::MatrixXd> design(a);
+        const auto& sv = design.singularValues();
+        fit.design_condition_number = sv(0) / sv(kAiryTermCount - 1);
+        require(std::isfinite(fit.design_condition_number) && fit.design_condition_number < 1e12,
+                "airy_fit: cond(design)", fit.design_condition_number,
+                "the least-squares problem is singular at this rho");
+        const Eigen::VectorXd x = a.colPivHouseholderQr().solve(b);
+        for (int i = 0; i < kAiryTermCount; ++i) fit.coefficients[as_index(i)] = x(i);
+    }
 
     const ScaledProfiles model = model_profiles(fit.coefficients, rho, k);
     fit.fitted = project_all(model, n_max);

@@ -29,9 +29,20 @@ namespace graindrag::analysis {
 ///  - Sign: whatever the input is in. The paper's σ̃ = σ/(F_drag/(π d)) is compressive-positive
 ///    (ERRATA); the fit is linear, so compressive-positive data give the coefficients of a
 ///    compressive-positive field with the usual Airy relations (σ_xx = χ_yy, …).
+/// How the ten coefficients are determined from the surface data.
+enum class AiryFitMethod {
+    /// The paper's: the ten components Σ_surf exactly, X = M⁻¹ Σ_surf (Eq. CX_Sigma).
+    paper,
+    /// Least squares over the whole profiles: X minimises Σ_k Σ_{ρρ,ρϑ,ϑϑ} (σ̃_k − σ̃_fit,k)²
+    /// at the K samples (the physical stress, not J⁴/c² σ̃), i.e. every harmonic the basis
+    /// produces (up to n = 7) counts, not only the ten of Σ_surf. Not in the paper.
+    least_squares,
+};
+
 struct AiryFitOptions {
     int max_harmonic = 10;      ///< n_max of the reported components, >= 3 (Fig. 7: n <= ~10)
     std::optional<double> rho;  ///< ellipse of the samples; unset: the surface ρ0 of the frame
+    AiryFitMethod method = AiryFitMethod::paper;
 };
 
 /// One stress component of the elliptic frame.
@@ -111,7 +122,10 @@ struct AiryFit {
     int max_harmonic = 0;                     ///< n_max of the component tables
     theory::AiryCoefficients coefficients{};  ///< X = (E, F, G, H, A2, B2, C1, C3, D1, D3)
     AiryFitMatrix matrix{};                   ///< M (rows Σ_surf, columns X)
+    AiryFitMethod method = AiryFitMethod::paper;
     double condition_number = 0.0;  ///< 2-norm cond(M) = s_max/s_min (ERRATA: ≈ 100–200 at ρ0)
+    /// least_squares only: 2-norm condition number of the 3K × 10 design matrix (0 for paper)
+    double design_condition_number = 0.0;
     std::array<double, theory::kAiryTermCount> surface_vector{};  ///< Σ_surf of the data
     SurfaceFourierComponents measured{};  ///< components of the data, n <= n_max
     SurfaceFourierComponents fitted{};    ///< components of the fitted field, same rule
@@ -130,7 +144,9 @@ struct AiryFit {
 };
 
 /// Fit X to samples of σ̃_ρρ, σ̃_ρϑ, σ̃_ϑϑ at ϑ'_k = 2πk/K on options.rho: Σ_surf from the data,
-/// M from airy_fit_matrix with the same K nodes, X = M⁻¹ Σ_surf (Eigen, full-pivot LU).
+/// M from airy_fit_matrix with the same K nodes, X = M⁻¹ Σ_surf (Eigen, full-pivot LU); or,
+/// with AiryFitMethod::least_squares, X from the profiles by least squares (Householder QR with
+/// column pivoting). Every diagnostic (components, residuals, contour force) is filled in either way.
 /// Throws ConfigError if the three sizes differ, K < max(kMinSurfaceSamples, 2 n_max + 1),
 /// n_max < 3, a sample is not finite, or rho is not > 0.
 AiryFit fit_airy_stress(const theory::EllipticFrame& frame, std::span<const double> sigma_rr,

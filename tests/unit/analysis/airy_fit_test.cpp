@@ -442,5 +442,50 @@ TEST(AiryFit, RejectsBadInput) {
     EXPECT_NO_THROW(fourier_components(std::vector<double>(5, 1.0), 2));
 }
 
+/// Σ_k Σ_components (σ̃_data − σ̃_fit)² of a fit at its samples (the physical stress).
+double stress_misfit(const Samples& s, const AiryCoefficients& x, double rho) {
+    const std::vector<double> angles = surface_sample_angles(static_cast<int>(s.rr.size()));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+        const EllipticStress v =
+            theory::airy_elliptic_stress(kPaperFrame, x, theory::point_at_front_angle(rho, angles[i]));
+        sum += (s.rr[i] - v.rr) * (s.rr[i] - v.rr) + (s.rt[i] - v.rt) * (s.rt[i] - v.rt) +
+               (s.tt[i] - v.tt) * (s.tt[i] - v.tt);
+    }
+    return sum;
+}
+
+// The least-squares variant recovers a field of the basis exactly, like the paper's 10 × 10
+// solve; on data with content outside the basis it has the smaller profile misfit, and its
+// misfit is a minimum (every coordinate step of its X increases it).
+TEST(AiryFit, LeastSquaresRecoversABasisFieldAndMinimisesTheMisfit) {
+    AiryFitOptions ls;
+    ls.method = AiryFitMethod::least_squares;
+    const double rho0 = kPaperFrame.surface_rho();
+    const AiryCoefficients x = random_coefficients(21);
+    const AiryFit exact = fit(sample_field(x, 64, rho0), ls);
+    EXPECT_EQ(exact.method, AiryFitMethod::least_squares);
+    EXPECT_GT(exact.design_condition_number, 1.0);
+    for (int i = 0; i < 10; ++i) EXPECT_NEAR(exact.coefficients[idx(i)], x[idx(i)], 1e-9) << i;
+
+    const auto extra = [](double tp) {
+        return EllipticStress{0.8 * std::cos(4.0 * tp) + 0.5 * std::cos(6.0 * tp), 0.4 * std::sin(5.0 * tp),
+                              0.6 * std::cos(2.0 * tp)};
+    };
+    const Samples data = sample_field(x, 128, rho0, extra);
+    const AiryFit paper = fit(data);
+    const AiryFit least = fit(data, ls);
+    const double m_paper = stress_misfit(data, paper.coefficients, rho0);
+    const double m_least = stress_misfit(data, least.coefficients, rho0);
+    EXPECT_LT(m_least, m_paper);
+    EXPECT_GT(m_least, 0.0);
+    for (int i = 0; i < 10; ++i)
+        for (double step : {-1e-4, 1e-4}) {
+            AiryCoefficients moved = least.coefficients;
+            moved[idx(i)] += step;
+            EXPECT_GT(stress_misfit(data, moved, rho0), m_least) << "coefficient " << i << " step " << step;
+        }
+}
+
 }  // namespace
 }  // namespace graindrag::analysis
