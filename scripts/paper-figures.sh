@@ -13,16 +13,16 @@ mkdir -p "$out"
 "$gd" sweep configs/sweeps/instability.toml --out "$out/instability"     # Fig. 2
 "$gd" sweep configs/sweeps/drag_ellipse.toml --out "$out/drag-ellipse"   # Fig. 3
 "$gd" sweep configs/sweeps/drag_circle.toml --out "$out/drag-circle"     # Fig. 3
-for run in flow stress; do                                               # Figs. 4-5, 6-8
-  dir="$out/fields-$run"
-  if ! grep -q '"status": "finished"' "$dir/manifest.json" 2>/dev/null; then
-    if [ -f "$dir/checkpoint.bin" ]; then
-      "$gd" run --resume "$dir" --set output.progress=lines
-    else
-      "$gd" run "configs/fields_$run.toml" --out "$dir" --force --set output.progress=lines
-    fi
+dir="$out/fields-flow"                                                   # Figs. 4-5
+if ! grep -q '"status": "finished"' "$dir/manifest.json" 2>/dev/null; then
+  if [ -f "$dir/checkpoint.bin" ]; then
+    "$gd" run --resume "$dir" --set output.progress=lines
+  else
+    "$gd" run configs/fields_flow.toml --out "$dir" --force --set output.progress=lines
   fi
-  "$gd" fields "$dir"
-done
+fi
+"$gd" fields "$dir"
+"$gd" sweep configs/sweeps/fields_stress.toml --out "$out/fields-stress"   # Figs. 6-8 (4 seeds)
+"$gd" fields "$out"/fields-stress/points/* --out "$out/fields-stress/fields"
 "$gd" figures --results "$out" --out "$out/figures"
 echo "paper figures: $out/figures (fig02 ... fig08, PNG + PDF); the numbers behind them in the CSV files of $out"

@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
     auto* fields_cmd = cli.add_subcommand(
         "fields", "Streamlines vs theory, surface stresses, Fourier components, Airy fit (paper Secs. 3.3-3.4) "
                   "from a run with [fields] enabled");
-    fields_cmd->add_option("run", fields.run, "Run directory (written with --set fields.enabled=true)")->required();
+    fields_cmd->add_option("runs", fields.runs, "Run directories (written with --set fields.enabled=true); several: "
+                                                "their ensemble average (same set-up, e.g. other seeds)")->required();
+    fields_cmd->add_option("--out", fields.out, "Where the analysis goes (default RUN/fields; required for several runs)");
     fields_cmd->add_option("--surface-samples", fields.surface_samples, "Points on the intruder's surface")
         ->capture_default_str()->check(CLI::Range(16, 100000));
     fields_cmd->add_option("--seed-spacing", fields.seed_spacing, "Spacing of the streamlines' upstream seeds [d]")

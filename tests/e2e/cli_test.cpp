@@ -195,6 +195,17 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     for (const char* source : {"\nsimulation,", "\nperfect_fluid,", "\nstokes_exact,", "\nstokes_raynor_table,"})
         EXPECT_NE(lines.find(source), std::string::npos) << source;
     EXPECT_EQ(run("fields " + (dir / "nowhere").string(), dir).status, 2);
+    // An ensemble of two runs (here the straight and the resumed one, the same fields): one
+    // analysis of their average in --out, which is required.
+    EXPECT_EQ(run("fields " + (dir / "a").string() + " " + (dir / "b").string(), dir).status, 2);
+    const auto ensemble = run("fields " + (dir / "a").string() + " " + (dir / "b").string() + " --out " +
+                              (dir / "ensemble").string(), dir);
+    ASSERT_EQ(ensemble.status, 0) << ensemble.err;
+    const std::string ens = slurp(dir / "ensemble" / "analysis.json");
+    EXPECT_EQ(manifest_number(ens, "snapshots"), 16.0) << ens;
+    EXPECT_NEAR(manifest_number(ens, "condition_number"), manifest_number(analysis, "condition_number"), 1e-9);
+    EXPECT_TRUE(fs::exists(dir / "ensemble" / "fields.csv"));
+    EXPECT_TRUE(fs::exists(dir / "ensemble" / "fields.json"));
 
     const auto changed = run("run --resume " + (dir / "b").string() + " --set time.steps=2000 --set fields.spacing=0.25", dir);
     EXPECT_EQ(changed.status, 2) << changed.err;

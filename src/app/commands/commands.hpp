@@ -62,18 +62,21 @@ namespace graindrag::app {
 
 /// Options of `graindrag fields`.
 struct FieldsOptions {
-    std::string run;                    ///< a run directory written with [fields] enabled
+    std::vector<std::string> runs;      ///< run directories written with [fields] enabled
+    std::string out;                    ///< where the analysis goes; default RUN/fields (one run)
     std::size_t surface_samples = 256;  ///< K points on the intruder's surface
     double seed_spacing = 2.0;          ///< [d] between the streamlines' upstream seeds
     double seed_reach = 10.0;           ///< [d] seeds span |y| <= R1 + seed_reach
     double seed_inset = 5.0;            ///< [d] seeds at x = grid edge − inset (upstream, +x)
     double streamline_step = 0.1;       ///< [d] RK4 arc-length step
+    double streamline_probe = 2.0;      ///< [d] compare the lines at x = ±(R2 + probe)
     double min_density_fraction = 0.3;  ///< the simulated flow ends where ρ < this × max ρ
     double surface_offset = 0.0;        ///< [d] sample the confocal ellipse through (R2 + offset, 0)
     int max_harmonic = 10;              ///< Fourier components n = 0 … max_harmonic
 };
 
-/// Streamlines of the run's averaged flow, the perfect fluid and the Stokes flows from the same
+/// For one run, or the ensemble average of several (the same set-up, e.g. other seeds):
+/// streamlines of the averaged flow, the perfect fluid and the Stokes flows from the same
 /// seeds (fields/streamlines.csv); stresses on the intruder's surface (fields/surface.csv),
 /// their Fourier components and the Airy-stress fit (fields/fourier.csv, airy.json,
 /// airy_field.csv). Throws ConfigError if the run wrote no fields.

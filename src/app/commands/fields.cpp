@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `graindrag fields RUN_DIR`: streamlines against theory, surface stresses, their Fourier
 // components and the Airy fit, from the fields a run wrote (paper Secs. 3.3–3.4; app layer).
+#include <array>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 /// The time-averaged fields of fields/fields.csv on their grid.
 struct GridFields {
     analysis::FieldGrid grid;
-    std::vector<double> density, velocity_x, velocity_y, stress_xx, stress_xy, stress_yy;
+    std::vector<double> density, momentum_x, momentum_y, velocity_x, velocity_y, stress_xx, stress_xy, stress_yy;
 };
 
 GridFields read_fields(const fs::path& dir, const nlohmann::json& meta) {
@@ -42,6 +43,8 @@ GridFields read_fields(const fs::path& dir, const nlohmann::json& meta) {
     if (t.rows() != f.grid.size())
         throw IoError(fmt::format("{}: {} rows for a {}×{} grid", (dir / "fields.csv").string(), t.rows(), f.grid.nx, f.grid.ny));
     f.density = t["density"];
+    f.momentum_x = t["momentum_x"];
+    f.momentum_y = t["momentum_y"];
     f.velocity_x = t["velocity_x"];
     f.velocity_y = t["velocity_y"];
     f.stress_xx = t["stress_xx"];
@@ -65,27 +68,109 @@ double mean_speed(const fs::path& run_dir, std::uint64_t first, std::uint64_t la
     return n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The fields of one run, or the ensemble average of several (independent realisations, e.g.
+/// seeds, of the same set-up: same grid, intruder and F_drag): density, momentum and stress
+/// averaged with each run's snapshot count as weight, the velocity as averaged momentum over
+/// averaged density; V the same weighted mean of the runs' mean speeds.
+struct Ensemble {
+    GridFields fields;
+    nlohmann::json meta;  ///< the first run's fields.json, with the ensemble's runs and snapshots
+    double speed = 0.0;
+    double half_height = 0.0;  ///< half the box height (of the first run)
+};
+
+Ensemble load_ensemble(const std::vector<std::string>& runs) {
+    Ensemble e;
+    double weight = 0.0;
+    std::size_t snapshots = 0;
+    for (const std::string& name : runs) {
+        const fs::path run = name;
+        if (!fs::exists(run / "fields" / "fields.json"))
+            throw ConfigError(fmt::format("{}: no fields/fields.json; run with --set fields.enabled=true first", run.string()));
+        const nlohmann::json meta = read_json(run / "fields" / "fields.json");
+        if (!meta.at("intruder").get<bool>())
+            throw ConfigError(fmt::format("{}: the run has no intruder; the surface and streamline analysis needs one", run.string()));
+        const GridFields f = read_fields(run / "fields", meta);
+        const auto w = static_cast<double>(meta.at("snapshots").get<std::size_t>());
+        if (!(w > 0.0)) throw ConfigError(fmt::format("{}: the fields hold no snapshot (the run ended before fields.start_step)", run.string()));
+        const double v = mean_speed(run, meta.at("first_sample_step").get<std::uint64_t>(), meta.at("last_sample_step").get<std::uint64_t>());
+        if (e.meta.is_null()) {
+            e.meta = meta;
+            e.fields = f;
+            for (auto* column : {&e.fields.density, &e.fields.momentum_x, &e.fields.momentum_y, &e.fields.stress_xx,
+                                 &e.fields.stress_xy, &e.fields.stress_yy})
+                for (double& x : *column) x *= w;
+            e.half_height = 0.5 * read_json(run / "manifest.json").at("box").at(1).get<double>();
+        } else {
+            for (const char* key : {"grid", "semi_major", "semi_minor", "drag_force", "kernel_width"})
+                if (meta.at(key) != e.meta.at(key))
+                    throw ConfigError(fmt::format("{}: fields.json {} = {} differs from {}'s {}; an ensemble needs one set-up",
+                                                  run.string(), key, meta.at(key).dump(), runs.front(), e.meta.at(key).dump()));
+            const auto add = [w](std::vector<double>& sum, const std::vector<double>& x) {
+                for (std::size_t n = 0; n < sum.size(); ++n) sum[n] += w * x[n];
+            };
+            add(e.fields.density, f.density);
+            add(e.fields.momentum_x, f.momentum_x);
+            add(e.fields.momentum_y, f.momentum_y);
+            add(e.fields.stress_xx, f.stress_xx);
+            add(e.fields.stress_xy, f.stress_xy);
+            add(e.fields.stress_yy, f.stress_yy);
+        }
+        e.speed += w * v;
+        weight += w;
+        snapshots += meta.at("snapshots").get<std::size_t>();
+    }
+    for (auto* column : {&e.fields.density, &e.fields.momentum_x, &e.fields.momentum_y, &e.fields.stress_xx,
+                         &e.fields.stress_xy, &e.fields.stress_yy})
+        for (double& x : *column) x /= weight;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t n = 0; n < e.fields.density.size(); ++n) {
+        const double rho = e.fields.density[n];
+        e.fields.velocity_x[n] = rho > 0.0 ? e.fields.momentum_x[n] / rho : nan;
+        e.fields.velocity_y[n] = rho > 0.0 ? e.fields.momentum_y[n] / rho : nan;
+    }
+    e.speed /= weight;
+    e.meta["runs"] = runs;
+    e.meta["snapshots"] = snapshots;
+    return e;
+}
+
 /// x²/R2² + y²/R1² < 1: inside the intruder in the fields' frame (major axis along y).
 bool inside_ellipse(Vec2 p, double r1, double r2) { return p.x * p.x / (r2 * r2) + p.y * p.y / (r1 * r1) < 1.0; }
 
 }  // namespace
 
 int fields_command(const FieldsOptions& opt) {
-    const fs::path run = opt.run, dir = run / "fields";
-    if (!fs::exists(dir / "fields.json"))
-        throw ConfigError(fmt::format("{}: no fields/fields.json; run with --set fields.enabled=true first", run.string()));
-    const nlohmann::json meta = read_json(dir / "fields.json");
-    if (!meta.at("intruder").get<bool>())
-        throw ConfigError(fmt::format("{}: the run has no intruder; the surface and streamline analysis needs one", run.string()));
+    if (opt.runs.empty()) throw ConfigError("fields: name at least one run directory");
+    const Ensemble ensemble = load_ensemble(opt.runs);
+    const fs::path run = opt.runs.front();
+    const fs::path dir = opt.out.empty() ? run / "fields" : fs::path(opt.out);
+    if (opt.runs.size() > 1 && opt.out.empty())
+        throw ConfigError(fmt::format("fields: {} runs need --out DIR for their ensemble analysis", opt.runs.size()));
+    fs::create_directories(dir);
+    // The ensemble's own fields.json (and the averaged fields.csv), for the figures.
+    if (!fs::exists(dir / "fields.csv") || !fs::equivalent(dir, run / "fields")) {
+        write_json(dir / "fields.json", ensemble.meta);
+        std::ofstream os(dir / "fields.csv");
+        os << "x,y,density,momentum_x,momentum_y,velocity_x,velocity_y,stress_xx,stress_xy,stress_yy\n";
+        const GridFields& e = ensemble.fields;
+        for (std::size_t n = 0; n < e.grid.size(); ++n) {
+            const Vec2 p = e.grid.node(n % e.grid.nx, n / e.grid.nx);
+            os << fmt::format("{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", p.x, p.y, e.density[n],
+                              e.momentum_x[n], e.momentum_y[n], e.velocity_x[n], e.velocity_y[n], e.stress_xx[n],
+                              e.stress_xy[n], e.stress_yy[n]);
+        }
+        if (!os) throw IoError(fmt::format("{}: write failed", (dir / "fields.csv").string()));
+    }
+    const nlohmann::json& meta = ensemble.meta;
     const double r1 = meta.at("semi_major").get<double>(), r2 = meta.at("semi_minor").get<double>();
     const double drag = meta.at("drag_force").get<double>();
-    const GridFields f = read_fields(dir, meta);
+    const GridFields& f = ensemble.fields;
     const analysis::FieldGrid& g = f.grid;
-    const double speed = mean_speed(run, meta.at("first_sample_step").get<std::uint64_t>(),
-                                    meta.at("last_sample_step").get<std::uint64_t>());
-    const nlohmann::json manifest = read_json(run / "manifest.json");
-    const double half_height = 0.5 * manifest.at("box").at(1).get<double>();
-    nlohmann::json summary{{"mean_speed", speed}, {"drag_force", drag}, {"semi_major", r1}, {"semi_minor", r2}};
+    const double speed = ensemble.speed;
+    const double half_height = ensemble.half_height;
+    nlohmann::json summary{{"mean_speed", speed}, {"drag_force", drag}, {"semi_major", r1}, {"semi_minor", r2},
+                           {"runs", opt.runs}, {"snapshots", meta.at("snapshots")}};
 
     // 1. Streamlines (paper Fig. 5): the simulation's time-averaged flow in the intruder's frame,
     // the perfect fluid and the Stokes flows, each traced from the same upstream seeds.
@@ -130,13 +215,50 @@ int fields_command(const FieldsOptions& opt) {
         os << "source,line,seed_y,x,y\n";
         const double seed_x = hi.x - opt.seed_inset;
         const double span = r1 + opt.seed_reach;
+        // Where each streamline first crosses x = ±(R2 + probe) (in front of and behind the
+        // intruder): the theories' deviation from the simulation there, RMS over the seeds whose
+        // simulated line reaches that far.
+        const double probe_front = r2 + opt.streamline_probe, probe_back = -(r2 + opt.streamline_probe);
+        const auto crossing = [](const std::vector<Vec2>& l, double x) {
+            for (std::size_t i = 1; i < l.size(); ++i)
+                if ((l[i - 1].x - x) * (l[i].x - x) <= 0.0 && l[i - 1].x != l[i].x)
+                    return l[i - 1].y + (x - l[i - 1].x) / (l[i].x - l[i - 1].x) * (l[i].y - l[i - 1].y);
+            return std::numeric_limits<double>::quiet_NaN();
+        };
+        std::vector<std::array<double, 2>> deviation2(sources.size(), {0.0, 0.0});
+        std::vector<std::array<int, 2>> counted(sources.size(), {0, 0});
         int line = 0;
-        for (double y0 = -span; y0 <= span + 1e-9; y0 += opt.seed_spacing, ++line)
-            for (const auto& [name, field] : sources)
-                for (const Vec2 p : analysis::trace_streamline(field, {seed_x, y0}, {opt.streamline_step, 4.0 * (hi.x - g.x0), 1e-12}))
-                    os << fmt::format("{},{},{:.6g},{:.9g},{:.9g}\n", name, line, y0, p.x, p.y);
+        for (double y0 = -span; y0 <= span + 1e-9; y0 += opt.seed_spacing, ++line) {
+            std::array<double, 2> measured{};
+            for (std::size_t src = 0; src < sources.size(); ++src) {
+                const auto& [name, field] = sources[src];
+                const std::vector<Vec2> l =
+                    analysis::trace_streamline(field, {seed_x, y0}, {opt.streamline_step, 4.0 * (hi.x - g.x0), 1e-12});
+                for (const Vec2 p : l) os << fmt::format("{},{},{:.6g},{:.9g},{:.9g}\n", name, line, y0, p.x, p.y);
+                const std::array<double, 2> at{crossing(l, probe_front), crossing(l, probe_back)};
+                if (src == 0) {  // the simulation
+                    measured = at;
+                    continue;
+                }
+                for (int side = 0; side < 2; ++side)
+                    if (std::isfinite(measured[side]) && std::isfinite(at[side])) {
+                        deviation2[src][side] += (at[side] - measured[side]) * (at[side] - measured[side]);
+                        ++counted[src][side];
+                    }
+            }
+        }
         if (!os) throw IoError(fmt::format("{}: write failed", (dir / "streamlines.csv").string()));
         summary["streamline_seeds"] = line;
+        nlohmann::json deviation{{"probe_x_front", probe_front}, {"probe_x_back", probe_back}};
+        for (std::size_t src = 1; src < sources.size(); ++src) {
+            const auto rms = [&](int side) {
+                return counted[src][side] > 0 ? std::sqrt(deviation2[src][side] / counted[src][side])
+                                              : std::numeric_limits<double>::quiet_NaN();
+            };
+            deviation[sources[src].first] = {{"front_rms", rms(0)}, {"front_lines", counted[src][0]},
+                                             {"back_rms", rms(1)}, {"back_lines", counted[src][1]}};
+        }
+        summary["streamline_deviation_from_simulation"] = deviation;
         summary["streamline_min_density"] = min_density;
     }
 
