@@ -33,7 +33,8 @@ add_executable(graindrag_validation_tests
   validation/energy_test.cpp
   validation/friction_test.cpp
   validation/basal_test.cpp
-  validation/restart_test.cpp)
+  validation/restart_test.cpp
+  validation/symmetry_test.cpp)
 target_link_libraries(graindrag_validation_tests PRIVATE graindrag::io GTest::gtest_main)
 gtest_discover_tests(graindrag_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 

@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
     fields_cmd->add_option("--max-harmonic", fields.max_harmonic, "Fourier components n = 0 ... this")
         ->capture_default_str()->check(CLI::Range(3, 100));
 
+    fields_cmd->add_flag("--mirror", fields.mirror,
+                         "Average the fields with their mirror image y -> -y (an exact symmetry of the model; needs --out)");
+
     auto* config_cmd = cli.add_subcommand("config", "Print the default configuration as commented TOML");
 
     try {

@@ -206,6 +206,24 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     EXPECT_NEAR(manifest_number(ens, "condition_number"), manifest_number(analysis, "condition_number"), 1e-9);
     EXPECT_TRUE(fs::exists(dir / "ensemble" / "fields.csv"));
     EXPECT_TRUE(fs::exists(dir / "ensemble" / "fields.json"));
+    // --mirror: the averaged field is mirror-symmetric, so the components odd in ϑ' of σ_ρρ
+    // and σ_ϑϑ and those even of σ_ρϑ vanish (to the rounding of the 9 written digits).
+    EXPECT_EQ(run("fields " + (dir / "a").string() + " --mirror", dir).status, 2);  // needs --out
+    ASSERT_EQ(run("fields " + (dir / "a").string() + " --mirror --out " + (dir / "mirror").string(), dir).status, 0);
+    std::ifstream mirrored(dir / "mirror" / "fourier.csv");
+    std::string row;
+    std::getline(mirrored, row);
+    ASSERT_EQ(row.rfind("n,a_rr,b_rr,a_rt,b_rt,a_tt,b_tt", 0), 0u) << row;
+    double odd = 0.0, even = 0.0;
+    while (std::getline(mirrored, row)) {
+        std::stringstream cells(row);
+        std::string c[7];
+        for (auto& v : c) std::getline(cells, v, ',');
+        odd = std::max({odd, std::abs(std::stod(c[2])), std::abs(std::stod(c[3])), std::abs(std::stod(c[6]))});
+        even = std::max({even, std::abs(std::stod(c[1])), std::abs(std::stod(c[4])), std::abs(std::stod(c[5]))});
+    }
+    EXPECT_GT(even, 1e-3);
+    EXPECT_LT(odd, 1e-6 * even);
 
     const auto changed = run("run --resume " + (dir / "b").string() + " --set time.steps=2000 --set fields.spacing=0.25", dir);
     EXPECT_EQ(changed.status, 2) << changed.err;

@@ -73,6 +73,7 @@ struct FieldsOptions {
     double min_density_fraction = 0.3;  ///< the simulated flow ends where ρ < this × max ρ
     double surface_offset = 0.0;        ///< [d] sample the confocal ellipse through (R2 + offset, 0)
     int max_harmonic = 10;              ///< Fourier components n = 0 … max_harmonic
+    bool mirror = false;                ///< average the fields with their mirror image y → −y
 };
 
 /// For one run, or the ensemble average of several (the same set-up, e.g. other seeds):

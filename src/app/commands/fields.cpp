@@ -135,6 +135,40 @@ Ensemble load_ensemble(const std::vector<std::string>& runs) {
     return e;
 }
 
+/// Average the fields with their mirror image y → −y (node (k, l) ↔ (k, ny − 1 − l)): ρ, p_x,
+/// σ_xx, σ_yy are even, p_y and σ_xy odd. The model is mirror-symmetric (a mirrored start state
+/// runs into the mirrored state, docs/results/fields.md), so the mirrored realisation is as
+/// likely as the measured one and this halves the noise of the symmetric part.
+void mirror_average(GridFields& f) {
+    const analysis::FieldGrid& g = f.grid;
+    const double top = g.y0 + g.spacing * static_cast<double>(g.ny - 1);
+    if (std::abs(top + g.y0) > 1e-9 * g.spacing)
+        throw ConfigError(fmt::format("--mirror: the grid's y range [{}, {}] is not symmetric about 0", g.y0, top));
+    const auto average = [&](std::vector<double>& v, double parity) {
+        for (std::size_t l = 0; l < g.ny / 2; ++l)
+            for (std::size_t k = 0; k < g.nx; ++k) {
+                double& a = v[l * g.nx + k];
+                double& b = v[(g.ny - 1 - l) * g.nx + k];
+                const double mean = 0.5 * (a + parity * b);
+                a = mean;
+                b = parity * mean;
+            }
+        if (parity < 0.0 && g.ny % 2 == 1)  // the row y = 0 of an odd field is 0
+            for (std::size_t k = 0; k < g.nx; ++k) v[(g.ny / 2) * g.nx + k] = 0.0;
+    };
+    average(f.density, 1.0);
+    average(f.momentum_x, 1.0);
+    average(f.momentum_y, -1.0);
+    average(f.stress_xx, 1.0);
+    average(f.stress_yy, 1.0);
+    average(f.stress_xy, -1.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t n = 0; n < f.density.size(); ++n) {
+        f.velocity_x[n] = f.density[n] > 0.0 ? f.momentum_x[n] / f.density[n] : nan;
+        f.velocity_y[n] = f.density[n] > 0.0 ? f.momentum_y[n] / f.density[n] : nan;
+    }
+}
+
 /// x²/R2² + y²/R1² < 1: inside the intruder in the fields' frame (major axis along y).
 bool inside_ellipse(Vec2 p, double r1, double r2) { return p.x * p.x / (r2 * r2) + p.y * p.y / (r1 * r1) < 1.0; }
 
@@ -142,13 +176,19 @@ bool inside_ellipse(Vec2 p, double r1, double r2) { return p.x * p.x / (r2 * r2)
 
 int fields_command(const FieldsOptions& opt) {
     if (opt.runs.empty()) throw ConfigError("fields: name at least one run directory");
-    const Ensemble ensemble = load_ensemble(opt.runs);
+    Ensemble ensemble = load_ensemble(opt.runs);
+    if (opt.mirror) {
+        mirror_average(ensemble.fields);
+        ensemble.meta["mirror_averaged"] = true;
+    }
     const fs::path run = opt.runs.front();
     const fs::path dir = opt.out.empty() ? run / "fields" : fs::path(opt.out);
     if (opt.runs.size() > 1 && opt.out.empty())
         throw ConfigError(fmt::format("fields: {} runs need --out DIR for their ensemble analysis", opt.runs.size()));
     fs::create_directories(dir);
     // The ensemble's own fields.json (and the averaged fields.csv), for the figures.
+    if (opt.mirror && opt.out.empty())
+        throw ConfigError("fields --mirror: give --out DIR (the run's own fields/ keeps the measured fields)");
     if (!fs::exists(dir / "fields.csv") || !fs::equivalent(dir, run / "fields")) {
         write_json(dir / "fields.json", ensemble.meta);
         std::ofstream os(dir / "fields.csv");
@@ -170,7 +210,7 @@ int fields_command(const FieldsOptions& opt) {
     const double speed = ensemble.speed;
     const double half_height = ensemble.half_height;
     nlohmann::json summary{{"mean_speed", speed}, {"drag_force", drag}, {"semi_major", r1}, {"semi_minor", r2},
-                           {"runs", opt.runs}, {"snapshots", meta.at("snapshots")}};
+                           {"runs", opt.runs}, {"snapshots", meta.at("snapshots")}, {"mirror_averaged", opt.mirror}};
 
     // 1. Streamlines (paper Fig. 5): the simulation's time-averaged flow in the intruder's frame,
     // the perfect fluid and the Stokes flows, each traced from the same upstream seeds.
