@@ -70,11 +70,17 @@ def fig_surface(fields, out):
             ax.plot(s["theta_prime"], s["airy_" + key], ls, color="C3", lw=0.8)
         if "ls_" + key in s:
             ax.plot(s["theta_prime"], s["ls_" + key], ls, color="C0", lw=0.8)
+    # The paper's fit can swing far beyond the data where J is small; keep the data readable.
+    shown = np.concatenate([s["sigma_" + k] for k in ("rr", "tt", "rt")] +
+                           ([s["ls_" + k] for k in ("rr", "tt", "rt")] if "ls_rr" in s else []))
+    lo, hi = np.nanmin(shown), np.nanmax(shown)
+    pad = 0.6 * (hi - lo)
+    ax.set_ylim(lo - pad, hi + pad)
     ax.set_xlabel(r"$\vartheta' = \vartheta + \pi/2$ (0: front)")
     ax.set_ylabel(r"$\sigma / (F_{\rm drag}/\pi d)$")
     ax.set_xticks([-np.pi, -np.pi / 2, 0, np.pi / 2, np.pi])
     ax.set_xticklabels([r"$-\pi$", r"$-\pi/2$", "0", r"$\pi/2$", r"$\pi$"])
-    ax.legend(fontsize=7, title="black: measured, red: Airy fit (paper), blue: least squares", title_fontsize=6)
+    ax.legend(fontsize=7, title="black: measured, red: Airy fit (paper, clipped), blue: least squares", title_fontsize=6)
     save(fig, os.path.join(out, "fig06_surface_stress.png"))
 
 
