@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "../../support/cluster.hpp"
 #include "../../support/two_body.hpp"
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/forces.hpp"
@@ -14,31 +15,6 @@
 using namespace graindrag;
 using namespace graindrag::engine;
 
-namespace {
-
-/// Grains around a tilted ellipse, overlapping up to 0.15 d, random velocities and spins.
-State crowd(std::uint64_t seed) {
-    State s = support::empty_state(400.0);
-    s.intruder = support::fixed_intruder(7.5, 3.75, 0.4);
-    s.intruder.mass = 112.5;
-    s.intruder.inertia = 1977.54;
-    s.intruder.velocity = {0.01, -0.02};
-    s.intruder.angular_velocity = 0.003;
-    Rng rng(seed);
-    while (s.disks.size() < 240) {
-        const Vec2 p{rng.uniform(-13, 13), rng.uniform(-11, 11)};
-        const double diameter = rng.uniform() < 0.5 ? 1.0 : 1.4;
-        bool ok = true;
-        for (std::size_t j = 0; j < s.disks.size() && ok; ++j)
-            ok = norm(p - s.disks.position[j]) > 0.5 * (diameter + 2 * s.disks.radius[j]) - 0.15;
-        const auto g = geometry::disk_ellipse_contact(s.intruder.pose(), p, 0.5 * diameter);
-        ok = ok && g.status != geometry::DiskEllipseStatus::centre_inside && g.overlap < 0.15;
-        if (ok) s.disks.add(p, diameter, false, {rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)}, rng.uniform(-0.1, 0.1));
-    }
-    return s;
-}
-
-}  // namespace
 
 // With dt = 0 the force pass evaluates the law at the same instant as contact_records: each
 // disk's load must be the sum of its records (F on i, −F on j), the intruder's force minus the
@@ -46,7 +22,7 @@ State crowd(std::uint64_t seed) {
 TEST(ContactRecords, ForcesAreThoseOfTheForcePass) {
     for (const auto damping : {contact::DampingModel::constant, contact::DampingModel::reduced_mass}) {
         for (std::uint64_t seed : {1, 2}) {
-            State s = crowd(seed);
+            State s = support::cluster_around_ellipse(seed);
             EngineParams params = support::paper_params();
             params.contact.damping = damping;
             params.dt = 0.0;
@@ -92,7 +68,7 @@ TEST(ContactRecords, ForcesAreThoseOfTheForcePass) {
 // Branches: r_i − r_j for a pair; from the contact point (the middle of the overlap) to the
 // centre for the intruder, so |b| = r_i − δ/2 along the outward normal.
 TEST(ContactRecords, BranchVectors) {
-    State s = crowd(3);
+    State s = support::cluster_around_ellipse(3);
     const EngineParams params = support::paper_params();
     NeighborList list;
     list.build(s.box, s.disks, s.intruder, 0.3);

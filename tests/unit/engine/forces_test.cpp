@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 
+#include "../../support/cluster.hpp"
 #include "../../support/two_body.hpp"
 #include "graindrag/contact/contact_force.hpp"
 #include "graindrag/core/rng.hpp"
@@ -20,37 +21,6 @@ using namespace graindrag;
 using namespace graindrag::engine;
 
 namespace {
-/// A dense random cluster around an ellipse, with random velocities and spins, and two fixed
-/// grains; far from the periodic seam so that r × F is well defined.
-State cluster(std::uint64_t seed) {
-    State s = support::empty_state(400.0);
-    s.intruder = support::fixed_intruder(7.5, 3.75, 0.4);
-    s.intruder.mass = 112.5;
-    s.intruder.inertia = 1977.54;
-    s.intruder.velocity = {0.01, -0.02};
-    s.intruder.angular_velocity = 0.003;
-    Rng rng(seed);
-    while (s.disks.size() < 260) {
-        const Vec2 p{rng.uniform(-14, 14), rng.uniform(-12, 12)};
-        const double diameter = rng.uniform() < 0.5 ? 1.0 : 1.4;
-        bool ok = true;  // accept overlaps up to 0.15 d but no centre inside the intruder
-        for (std::size_t j = 0; j < s.disks.size() && ok; ++j)
-            ok = norm(p - s.disks.position[j]) > 0.5 * (diameter + 2 * s.disks.radius[j]) - 0.15;
-        const auto g = geometry::disk_ellipse_contact(s.intruder.pose(), p, 0.5 * diameter);
-        ok = ok && g.status != geometry::DiskEllipseStatus::centre_inside && g.overlap < 0.15;
-        if (ok) s.disks.add(p, diameter, false, {rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)}, rng.uniform(-0.1, 0.1));
-    }
-    s.disks.add({-20.0, 0.0}, 1.0, true);
-    s.disks.add({-20.0, 0.95}, 1.0, false, {0.0, -0.05}, 0.2);  // touches the fixed grain
-    // Wall grains must come last: rebuild the arrays in that order.
-    Disks ordered;
-    for (std::size_t i = 0; i < s.disks.size(); ++i)
-        if (s.disks.inv_mass[i] > 0.0)
-            ordered.add(s.disks.position[i], 2 * s.disks.radius[i], false, s.disks.velocity[i], s.disks.angular_velocity[i]);
-    ordered.add({-20.0, 0.0}, 1.0, true);
-    s.disks = ordered;
-    return s;
-}
 /// One force evaluation of `s` with the paper's parameters and a freshly built list.
 ForceStats forces_of(State& s) {
     NeighborList list;
@@ -65,7 +35,7 @@ ForceStats forces_of(State& s) {
 // so both hold to round-off; 1e-12 is ~100 ulp of the largest force sums.
 TEST(Forces, NewtonThirdLawAndTorqueBalanceForEveryContactType) {
     for (std::uint64_t seed : {1, 2, 3}) {
-        State s = cluster(seed);
+        State s = support::cluster_around_ellipse(seed);
         auto params = support::paper_params();
         params.contact.mu = 0.2;
         NeighborList list;
@@ -97,7 +67,7 @@ TEST(Forces, NewtonThirdLawAndTorqueBalanceForEveryContactType) {
 // each disk as one (F_x, F_y, τ, 0) record, the spills (the wall grain) through another path.
 TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
     for (const auto damping : {contact::DampingModel::constant, contact::DampingModel::reduced_mass}) {
-        State s = cluster(4);
+        State s = support::cluster_around_ellipse(4);
         s.intruder.present = false;  // disk–disk and disk–wall contacts only
         auto params = support::paper_params();
         params.contact.damping = damping;
