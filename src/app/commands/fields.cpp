@@ -175,7 +175,12 @@ bool inside_ellipse(Vec2 p, double r1, double r2) { return p.x * p.x / (r2 * r2)
 }  // namespace
 
 int fields_command(const FieldsOptions& opt) {
+    // Every input is checked before anything is written.
     if (opt.runs.empty()) throw ConfigError("fields: name at least one run directory");
+    if (opt.runs.size() > 1 && opt.out.empty())
+        throw ConfigError(fmt::format("fields: {} runs need --out DIR for their ensemble analysis", opt.runs.size()));
+    if (opt.mirror && opt.out.empty())
+        throw ConfigError("fields --mirror: give --out DIR (the run's own fields/ keeps the measured fields)");
     Ensemble ensemble = load_ensemble(opt.runs);
     if (opt.mirror) {
         mirror_average(ensemble.fields);
@@ -183,12 +188,8 @@ int fields_command(const FieldsOptions& opt) {
     }
     const fs::path run = opt.runs.front();
     const fs::path dir = opt.out.empty() ? run / "fields" : fs::path(opt.out);
-    if (opt.runs.size() > 1 && opt.out.empty())
-        throw ConfigError(fmt::format("fields: {} runs need --out DIR for their ensemble analysis", opt.runs.size()));
     fs::create_directories(dir);
     // The ensemble's own fields.json (and the averaged fields.csv), for the figures.
-    if (opt.mirror && opt.out.empty())
-        throw ConfigError("fields --mirror: give --out DIR (the run's own fields/ keeps the measured fields)");
     if (!fs::exists(dir / "fields.csv") || !fs::equivalent(dir, run / "fields")) {
         write_json(dir / "fields.json", ensemble.meta);
         std::ofstream os(dir / "fields.csv");
