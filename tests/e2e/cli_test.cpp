@@ -224,6 +224,17 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     }
     EXPECT_GT(even, 1e-3);
     EXPECT_LT(odd, 1e-6 * even);
+    // Figs. 4–8 from those files (matplotlib, Debian's python3): the figures command finds the
+    // analysed runs under --results as fields-flow/ and fields-stress/.
+    fs::create_directories(dir / "results");
+    fs::create_directory_symlink(dir / "a", dir / "results" / "fields-flow");
+    fs::create_directory_symlink(dir / "a", dir / "results" / "fields-stress");
+    const auto figures = run("figures --results " + (dir / "results").string() + " --out " + (dir / "figures").string(), dir);
+    ASSERT_EQ(figures.status, 0) << figures.err;
+    for (const char* f : {"fig04_mapping", "fig05_streamlines", "fig06_surface_stress", "fig07_fourier", "fig08_shear_stress"}) {
+        EXPECT_GT(fs::file_size(dir / "figures" / (std::string(f) + ".png")), 10000u) << f;
+        EXPECT_TRUE(fs::exists(dir / "figures" / (std::string(f) + ".pdf"))) << f;
+    }
 
     const auto changed = run("run --resume " + (dir / "b").string() + " --set time.steps=2000 --set fields.spacing=0.25", dir);
     EXPECT_EQ(changed.status, 2) << changed.err;
