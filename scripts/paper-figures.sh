@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every figure of the paper from scratch, in one command: the sweeps of Figs. 2-3 and the field
 # runs of Figs. 4-8 at the paper's size (N = 10000), their analyses, and the figures (PNG + PDF).
-# About 10-15 minutes on 2 cores. Rerunning resumes the sweeps and skips finished field runs.
+# About 9 minutes on 2 cores after the build. Rerunning resumes the sweeps and skips finished field runs.
 #   scripts/paper-figures.sh [RESULTS_DIR (default results/paper)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
