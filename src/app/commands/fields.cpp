@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `graindrag fields RUN_DIR`: streamlines against theory, surface stresses, their Fourier
 // components and the Airy fit, from the fields a run wrote (paper Secs. 3.3–3.4; app layer).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -32,6 +33,19 @@ namespace fs = std::filesystem;
 struct GridFields {
     analysis::FieldGrid grid;
     std::vector<double> density, momentum_x, momentum_y, velocity_x, velocity_y, stress_xx, stress_xy, stress_yy;
+
+    /// The columns that average linearly over runs and mirror images (all but the velocity).
+    std::array<std::vector<double>*, 6> averaged() {
+        return {&density, &momentum_x, &momentum_y, &stress_xx, &stress_xy, &stress_yy};
+    }
+    /// u = p/ρ at every node (NaN where ρ = 0), after an average of ρ and p.
+    void derive_velocity() {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        for (std::size_t n = 0; n < density.size(); ++n) {
+            velocity_x[n] = density[n] > 0.0 ? momentum_x[n] / density[n] : nan;
+            velocity_y[n] = density[n] > 0.0 ? momentum_y[n] / density[n] : nan;
+        }
+    }
 };
 
 GridFields read_fields(const fs::path& dir, const nlohmann::json& meta) {
@@ -97,38 +111,25 @@ Ensemble load_ensemble(const std::vector<std::string>& runs) {
         if (e.meta.is_null()) {
             e.meta = meta;
             e.fields = f;
-            for (auto* column : {&e.fields.density, &e.fields.momentum_x, &e.fields.momentum_y, &e.fields.stress_xx,
-                                 &e.fields.stress_xy, &e.fields.stress_yy})
-                for (double& x : *column) x *= w;
+            for (std::vector<double>* column : e.fields.averaged()) std::fill(column->begin(), column->end(), 0.0);
             e.half_height = 0.5 * read_json(run / "manifest.json").at("box").at(1).get<double>();
-        } else {
-            for (const char* key : {"grid", "semi_major", "semi_minor", "drag_force", "kernel_width"})
-                if (meta.at(key) != e.meta.at(key))
-                    throw ConfigError(fmt::format("{}: fields.json {} = {} differs from {}'s {}; an ensemble needs one set-up",
-                                                  run.string(), key, meta.at(key).dump(), runs.front(), e.meta.at(key).dump()));
-            const auto add = [w](std::vector<double>& sum, const std::vector<double>& x) {
-                for (std::size_t n = 0; n < sum.size(); ++n) sum[n] += w * x[n];
-            };
-            add(e.fields.density, f.density);
-            add(e.fields.momentum_x, f.momentum_x);
-            add(e.fields.momentum_y, f.momentum_y);
-            add(e.fields.stress_xx, f.stress_xx);
-            add(e.fields.stress_xy, f.stress_xy);
-            add(e.fields.stress_yy, f.stress_yy);
         }
+        for (const char* key : {"grid", "semi_major", "semi_minor", "drag_force", "kernel_width"})
+            if (meta.at(key) != e.meta.at(key))
+                throw ConfigError(fmt::format("{}: fields.json {} = {} differs from {}'s {}; an ensemble needs one set-up",
+                                              run.string(), key, meta.at(key).dump(), runs.front(), e.meta.at(key).dump()));
+        GridFields run_fields = f;
+        const auto sums = e.fields.averaged();
+        const auto values = run_fields.averaged();
+        for (std::size_t c = 0; c < sums.size(); ++c)
+            for (std::size_t n = 0; n < sums[c]->size(); ++n) (*sums[c])[n] += w * (*values[c])[n];
         e.speed += w * v;
         weight += w;
         snapshots += meta.at("snapshots").get<std::size_t>();
     }
-    for (auto* column : {&e.fields.density, &e.fields.momentum_x, &e.fields.momentum_y, &e.fields.stress_xx,
-                         &e.fields.stress_xy, &e.fields.stress_yy})
+    for (std::vector<double>* column : e.fields.averaged())
         for (double& x : *column) x /= weight;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t n = 0; n < e.fields.density.size(); ++n) {
-        const double rho = e.fields.density[n];
-        e.fields.velocity_x[n] = rho > 0.0 ? e.fields.momentum_x[n] / rho : nan;
-        e.fields.velocity_y[n] = rho > 0.0 ? e.fields.momentum_y[n] / rho : nan;
-    }
+    e.fields.derive_velocity();
     e.speed /= weight;
     e.meta["runs"] = runs;
     e.meta["snapshots"] = snapshots;
@@ -162,11 +163,7 @@ void mirror_average(GridFields& f) {
     average(f.stress_xx, 1.0);
     average(f.stress_yy, 1.0);
     average(f.stress_xy, -1.0);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t n = 0; n < f.density.size(); ++n) {
-        f.velocity_x[n] = f.density[n] > 0.0 ? f.momentum_x[n] / f.density[n] : nan;
-        f.velocity_y[n] = f.density[n] > 0.0 ? f.momentum_y[n] / f.density[n] : nan;
-    }
+    f.derive_velocity();
 }
 
 /// x²/R2² + y²/R1² < 1: inside the intruder in the fields' frame (major axis along y).
