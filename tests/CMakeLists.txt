@@ -70,4 +70,4 @@ add_test(NAME bench_compare_lammps_smoke
           ${PROJECT_SOURCE_DIR}/bench/compare-lammps --n 1000 --steps 100 --repeats 1 --no-install
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/compare-smoke)
 set_tests_properties(bench_compare_lammps_smoke PROPERTIES LABELS e2e TIMEOUT 300 SKIP_RETURN_CODE 77
-  PASS_REGULAR_EXPRESSION "cross-check.*step  1000 ")
+  PASS_REGULAR_EXPRESSION "cross-check.*step  1000 .*stress cross-check.*step  1000  p [0-9]")

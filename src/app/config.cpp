@@ -240,6 +240,7 @@ void fill_run(const Getter& g, RunConfig& c) {
     c.output.write_dump = fmt_choice != "vtk";
     c.output.write_vtk = fmt_choice != "dump";
     c.output.progress = choice(g, "output", "progress", {"auto", "bar", "lines", "none"});
+    c.output.bed_stress = g.flag("output", "bed_stress");
     c.fields.enabled = g.flag("fields", "enabled");
     c.fields.start_step = count(g, "fields", "start_step", 0);
     c.fields.every = count(g, "fields", "every", 1);

@@ -19,6 +19,7 @@ struct OutputParams {
     std::uint64_t checkpoint_every = 50000;
     bool write_dump = true;
     bool write_vtk = false;
+    bool bed_stress = false;  ///< timeseries.csv carries the bed's mean contact stress
     std::string progress = "auto";
 };
 

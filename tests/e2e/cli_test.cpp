@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -153,6 +154,45 @@ TEST(Cli, ResumeGivesBitIdenticalFinalState) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(slurp(dir / "a" / "final.data"), slurp(dir / "b" / "final.data"));
     EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
+}
+
+// output.bed_stress: four more columns, the bed's contact stress (positive trace in a bed pressed
+// by the pulled intruder), carried through a resume bit for bit (the springs come back with the
+// checkpoint); a resume that changes the key is refused before anything is written.
+TEST(Cli, BedStressColumnsSurviveAResume) {
+    const auto dir = scratch("bed_stress");
+    const std::string common = small + "--set output.checkpoint_every=500 --set output.snapshot_every=0 "
+                                       "--set output.bed_stress=true ";
+    ASSERT_EQ(run("run " + common + "--set time.steps=1600 --out " + (dir / "a").string(), dir).status, 0);
+    ASSERT_EQ(run("run " + common + "--set time.steps=800 --out " + (dir / "b").string(), dir).status, 0);
+    const std::string before = slurp(dir / "b" / "timeseries.csv");
+    const auto refused = run("run --resume " + (dir / "b").string() +
+                             " --set time.steps=1600 --set output.bed_stress=false --set output.progress=none", dir);
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(refused.err.find("output.bed_stress"), std::string::npos) << refused.err;
+    EXPECT_EQ(slurp(dir / "b" / "timeseries.csv"), before);
+    const auto r = run("run --resume " + (dir / "b").string() + " --set time.steps=1600 --set output.progress=none", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
+
+    std::ifstream ts(dir / "a" / "timeseries.csv");
+    std::string header, line;
+    std::getline(ts, header);
+    EXPECT_NE(header.find(",n_grain_contacts,stress_xx,stress_yy,stress_xy,stress_yx"), std::string::npos) << header;
+    int rows = 0, pressed = 0;
+    while (std::getline(ts, line)) {
+        std::vector<double> cells;
+        std::stringstream row(line);
+        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+        ASSERT_EQ(cells.size(), 20u) << line;
+        for (double c : cells) EXPECT_TRUE(std::isfinite(c)) << line;
+        const double trace = cells[16] + cells[17];
+        EXPECT_GE(trace, -1e-12) << line;  // the dashpots may pull, but a bed is never in tension
+        if (cells[15] > 0 && trace > 0) ++pressed;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 17);
+    EXPECT_GE(pressed, 12);
 }
 
 // Coarse-grained fields: the files appear, the averages of a run resumed half-way are those of

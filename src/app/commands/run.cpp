@@ -161,6 +161,7 @@ int run_command(const RunOptions& opt) {
         if (!std::filesystem::exists(dir.checkpoint()))
             throw ConfigError(fmt::format("--resume {}: no checkpoint.bin there", dir.root.string()));
         cfg = load_config_text(read_text(dir.config()), dir.config().string(), opt.sets);
+        io::TimeseriesWriter::require_columns(dir.timeseries().string(), cfg.output.bed_stress);
         state = io::read_checkpoint(dir.checkpoint().string());
         // The time step the run used (it may have been resolved from a loaded file's grains).
         cfg.engine.dt = read_json(dir.manifest()).at("dt").get<double>();
@@ -219,7 +220,7 @@ int run_command(const RunOptions& opt) {
     rec.manifest["threads"] = omp_get_max_threads();
 #endif
     write_json(dir.manifest(), rec.manifest);
-    io::TimeseriesWriter series(dir.timeseries().string(), resuming);
+    io::TimeseriesWriter series(dir.timeseries().string(), resuming, cfg.output.bed_stress);
     if (!resuming) {
         series.write(sim);
         write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));

@@ -57,4 +57,16 @@ std::vector<ContactRecord> contact_records(const EngineParams& params, const Sta
     return out;
 }
 
+MeanContactStress mean_contact_stress(const std::vector<ContactRecord>& records, double area) {
+    MeanContactStress s;
+    for (const ContactRecord& c : records) {
+        s.xx += c.branch.x * c.force.x;
+        s.yy += c.branch.y * c.force.y;
+        s.xy += c.branch.x * c.force.y;
+        s.yx += c.branch.y * c.force.x;
+    }
+    const double inv_area = 1.0 / area;
+    return {s.xx * inv_area, s.yy * inv_area, s.xy * inv_area, s.yx * inv_area};
+}
+
 }  // namespace graindrag::engine

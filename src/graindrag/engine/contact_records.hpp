@@ -34,4 +34,14 @@ struct ContactRecord {
 std::vector<ContactRecord> contact_records(const EngineParams& params, const State& state,
                                            const NeighborList& list);
 
+/// The mean contact stress of the contacts in `records` over the area `area` (Love–Weber):
+/// σ = (1/A) Σ_c b_c ⊗ F_c, compressive-positive (a repulsive contact adds b·F > 0 to the trace),
+/// the sign and the components of LAMMPS's `compute pressure NULL virial` in 2D: xy = Σ b_x F_y / A,
+/// yx = Σ b_y F_x / A. Not symmetrised: with friction b ⊗ F has an antisymmetric part, the
+/// contacts' torques, which vanishes on average in mechanical equilibrium.     [k_n]
+struct MeanContactStress {
+    double xx = 0.0, yy = 0.0, xy = 0.0, yx = 0.0;
+};
+MeanContactStress mean_contact_stress(const std::vector<ContactRecord>& records, double area);
+
 }  // namespace graindrag::engine

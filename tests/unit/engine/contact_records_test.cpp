@@ -88,3 +88,59 @@ TEST(ContactRecords, BranchVectors) {
         }
     }
 }
+
+// Two disks at rest pressed together along n = (cos α, sin α): one contact, F = k_n δ n on i,
+// b = (r_i + r_j − δ) n, so σ = |b| k_n δ n ⊗ n / A, compressive-positive and symmetric.
+TEST(MeanContactStress, TwoDisksPressedTogether) {
+    const EngineParams params = support::paper_params();
+    for (const double alpha : {0.0, 0.3, 1.2, -2.5}) {
+        State s = support::empty_state(50.0);
+        const Vec2 n{std::cos(alpha), std::sin(alpha)};
+        const double overlap = 0.01, distance = 0.5 + 0.7 - overlap;  // d and 1.4 d
+        s.disks.add(0.5 * distance * n, 1.0, false);
+        s.disks.add(-0.5 * distance * n, 1.4, false);
+        NeighborList list;
+        list.build(s.box, s.disks, s.intruder, 0.3);
+        const auto records = contact_records(params, s, list);
+        ASSERT_EQ(records.size(), 1u);
+        const double sign = records[0].i == 0 ? 1.0 : -1.0;  // the record's i is the list's
+        EXPECT_NEAR(dot(records[0].branch, sign * n), distance, 1e-14);
+        const auto st = mean_contact_stress(records, s.box.area());
+        const double scale = distance * params.contact.k_n * overlap / s.box.area();
+        EXPECT_NEAR(st.xx, scale * n.x * n.x, 1e-18);
+        EXPECT_NEAR(st.yy, scale * n.y * n.y, 1e-18);
+        EXPECT_NEAR(st.xy, scale * n.x * n.y, 1e-18);
+        EXPECT_NEAR(st.yx, scale * n.x * n.y, 1e-18);
+        EXPECT_GT(st.xx + st.yy, 0.0);  // compressive-positive
+    }
+}
+
+// Angular momentum balance: a pair contact turns its two disks by −b × F in all (the lever arms
+// r_i − δ/2 and r_j − δ/2 add up to |b|), so A (σ_xy − σ_yx) = Σ b × F = −Σ_i T_i, the torques
+// of the force pass (dt = 0, random springs: sticking and sliding contacts, the fixed grains'
+// torques included). The antisymmetric part of the stress is the contacts' torques.
+TEST(MeanContactStress, AntisymmetricPartIsTheContactTorques) {
+    State s = support::cluster_around_ellipse(5);
+    s.intruder.present = false;  // pairs only: then the torques on the disks are all of Σ b × F
+    EngineParams params = support::paper_params();
+    params.dt = 0.0;
+    NeighborList list;
+    list.build(s.box, s.disks, s.intruder, 0.3);
+    Rng rng(7);
+    for (auto& xi : list.pair_spring) xi = rng.uniform(-0.03, 0.03);
+    list.mark_springs_edited();
+    const auto records = contact_records(params, s, list);
+    ForceScratch scratch;
+    compute_forces(params, s.box, s.disks, s.intruder, list, scratch);
+    ASSERT_GT(records.size(), 60u);
+    const double area = s.box.area();
+    const auto st = mean_contact_stress(records, area);
+    double torque_sum = 0.0, torque_scale = 0.0;
+    for (std::size_t i = 0; i < s.disks.size(); ++i) {
+        torque_sum += s.disks.load[i].torque;
+        torque_scale += std::abs(s.disks.load[i].torque);
+    }
+    ASSERT_GT(torque_scale, 1e-3);  // the springs make torques worth checking
+    EXPECT_NEAR(area * (st.xy - st.yx), -torque_sum, 1e-12 * torque_scale);
+    EXPECT_GT(st.xx + st.yy, 0.0);
+}
