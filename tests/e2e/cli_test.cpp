@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -22,13 +24,6 @@ struct Result {
     int status;
     std::string err;
 };
-
-fs::path scratch(const std::string& name) {
-    const auto dir = fs::temp_directory_path() / ("graindrag_e2e_" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 Result run(const std::string& args, const fs::path& dir) {
     const auto err = dir / "stderr.txt";
@@ -65,7 +60,8 @@ struct BadInput {
 
 // Each class of bad input: one clear line naming the key and value, exit 2, nothing written.
 TEST(Cli, BadInputIsRejectedWithExitTwoAndWritesNothing) {
-    const auto dir = scratch("bad");
+    const graindrag::support::ScratchDir scratch_dir("e2e_bad");
+    const fs::path& dir = scratch_dir.path();
     {
         std::ofstream(dir / "unknown.toml") << "[system]\nn_grain = 10\n";
         std::ofstream(dir / "type.toml") << "[system]\nn_grains = \"many\"\n";
@@ -105,7 +101,8 @@ TEST(Cli, BadInputIsRejectedWithExitTwoAndWritesNothing) {
 // A few hundred grains with the intruder: it moves along +x, overlaps stay small, and the run
 // directory has every promised output.
 TEST(Cli, SmallRunDragsTheIntruderForward) {
-    const auto dir = scratch("small");
+    const graindrag::support::ScratchDir scratch_dir("e2e_small");
+    const fs::path& dir = scratch_dir.path();
     const auto out = dir / "run";
     const auto r = run("run " + small + "--set time.steps=4000 --set output.snapshot_every=2000 "
                        "--set output.snapshot_format=both --out " + out.string(), dir);
@@ -146,7 +143,8 @@ TEST(Cli, SmallRunDragsTheIntruderForward) {
 
 // 2T straight vs T then --resume to 2T through the command line: identical final states.
 TEST(Cli, ResumeGivesBitIdenticalFinalState) {
-    const auto dir = scratch("resume");
+    const graindrag::support::ScratchDir scratch_dir("e2e_resume");
+    const fs::path& dir = scratch_dir.path();
     const std::string common = small + "--set output.checkpoint_every=500 --set output.snapshot_every=0 ";
     ASSERT_EQ(run("run " + common + "--set time.steps=1600 --out " + (dir / "a").string(), dir).status, 0);
     ASSERT_EQ(run("run " + common + "--set time.steps=800 --out " + (dir / "b").string(), dir).status, 0);
@@ -160,7 +158,8 @@ TEST(Cli, ResumeGivesBitIdenticalFinalState) {
 // by the pulled intruder), carried through a resume bit for bit (the springs come back with the
 // checkpoint); a resume that changes the key is refused before anything is written.
 TEST(Cli, BedStressColumnsSurviveAResume) {
-    const auto dir = scratch("bed_stress");
+    const graindrag::support::ScratchDir scratch_dir("e2e_bed_stress");
+    const fs::path& dir = scratch_dir.path();
     const std::string common = small + "--set output.checkpoint_every=500 --set output.snapshot_every=0 "
                                        "--set output.bed_stress=true ";
     ASSERT_EQ(run("run " + common + "--set time.steps=1600 --out " + (dir / "a").string(), dir).status, 0);
@@ -199,7 +198,8 @@ TEST(Cli, BedStressColumnsSurviveAResume) {
 // the straight run (the accumulator travels with the checkpoint), and a resume that changes the
 // grid is refused.
 TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
-    const auto dir = scratch("fields");
+    const graindrag::support::ScratchDir scratch_dir("e2e_fields");
+    const fs::path& dir = scratch_dir.path();
     const std::string common = small + "--set output.checkpoint_every=400 --set output.snapshot_every=0 "
                                "--set fields.enabled=true --set fields.start_step=200 --set fields.every=200 "
                                "--set fields.half_width_x=12 --set fields.half_width_y=12 ";
@@ -284,7 +284,8 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
 // A start state read back from the run's own LAMMPS data file and from a CSV; a plain bed
 // without intruder and with periodic y.
 TEST(Cli, StartsFromLammpsDataAndCsvAndRunsWithoutIntruder) {
-    const auto dir = scratch("files");
+    const graindrag::support::ScratchDir scratch_dir("e2e_files");
+    const fs::path& dir = scratch_dir.path();
     ASSERT_EQ(run("run " + small + "--set time.steps=200 --out " + (dir / "a").string(), dir).status, 0);
     const auto from_data = run("run " + small + "--set time.steps=200 --set init.file=" +
                                (dir / "a" / "final.data").string() + " --out " + (dir / "b").string(), dir);
@@ -309,7 +310,8 @@ TEST(Cli, StartsFromLammpsDataAndCsvAndRunsWithoutIntruder) {
 // renumbering.csv maps the outputs' ids to the file's; with renumber = false the file's order
 // stays and there is no map. (A packed bed's own initial.data loads unchanged: see above.)
 TEST(Cli, LoadedGrainsAreRenumberedWithAMapToTheFilesIds) {
-    const auto dir = scratch("renumber");
+    const graindrag::support::ScratchDir scratch_dir("e2e_renumber");
+    const fs::path& dir = scratch_dir.path();
     // Strips of 2 d from y = -10: rows 2 and 3 lie in strip 2 (x ascending), row 1 in strip 7.
     std::ofstream(dir / "grains.csv") << "x,y,diameter\n5,5,1\n-5,-5,1.4\n0,-5,1\n";
     const std::string args = "run --set output.progress=none --set intruder.enabled=false --set system.boundary_y=periodic "
@@ -327,7 +329,8 @@ TEST(Cli, LoadedGrainsAreRenumberedWithAMapToTheFilesIds) {
 // SIGINT mid-run writes a checkpoint and exits 130; resuming finishes the run and matches an
 // uninterrupted one byte for byte.
 TEST(Cli, InterruptedRunCheckpointsAndResumesIdentically) {
-    const auto dir = scratch("sigint");
+    const graindrag::support::ScratchDir scratch_dir("e2e_sigint");
+    const fs::path& dir = scratch_dir.path();
     // A gentle pull: in a 300-grain box the 15 d intruder nearly spans the bed, and at
     // F_drag = 0.1 the force chains to the walls reach the 0.2 d blow-up bound within 10^5 steps.
     // 2·10⁵ steps take 3–4 s here; at 10⁵ the run had become fast enough to finish before the

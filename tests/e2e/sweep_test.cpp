@@ -14,18 +14,13 @@
 #include <thread>
 #include <vector>
 
+#include "../support/scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 const std::string exe = GRAINDRAG_EXE;
 const std::string tiny = TINY_SWEEP;
-
-fs::path scratch(const std::string& name) {
-    const auto dir = fs::temp_directory_path() / ("graindrag_sweep_" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 int sh(const std::string& cmd) {
     const int raw = std::system(cmd.c_str());
@@ -63,7 +58,8 @@ std::vector<std::map<std::string, std::string>> table(const fs::path& csv) {
 // Three forces in a 400-grain bed: one row each with every promised column, all finished, the
 // steady speed non-decreasing with the force, and a drag-law table.
 TEST(Sweep, TinySweepTableIsCompleteAndSpeedGrowsWithForce) {
-    const auto dir = scratch("tiny");
+    const graindrag::support::ScratchDir scratch_dir("sweep_tiny");
+    const fs::path& dir = scratch_dir.path();
     ASSERT_EQ(sh(exe + " sweep " + tiny + " --out " + (dir / "s").string() + " > /dev/null 2>&1"), 0);
     const auto rows = table(dir / "s" / "sweep.csv");
     ASSERT_EQ(rows.size(), 3u);
@@ -85,7 +81,8 @@ TEST(Sweep, TinySweepTableIsCompleteAndSpeedGrowsWithForce) {
 // finished points are not rerun, the killed one resumes from its last checkpoint, and the
 // table is complete.
 TEST(Sweep, RestartAfterKilledWorkerSkipsFinishedAndResumes) {
-    const auto dir = scratch("kill");
+    const graindrag::support::ScratchDir scratch_dir("sweep_kill");
+    const fs::path& dir = scratch_dir.path();
     std::string plan = slurp(tiny);
     plan.replace(plan.find("workers = 2"), 11, "workers = 1");
     plan.replace(plan.find("steps = 3000"), 12, "steps = 40000");
@@ -125,7 +122,8 @@ TEST(Sweep, RestartAfterKilledWorkerSkipsFinishedAndResumes) {
 // Two MPI ranks split the points; the table matches a one-rank sweep point by point (the runs
 // are deterministic, so every column but the wall time is identical).
 TEST(Sweep, TwoMpiRanksMatchOneRank) {
-    const auto dir = scratch("mpi");
+    const graindrag::support::ScratchDir scratch_dir("sweep_mpi");
+    const fs::path& dir = scratch_dir.path();
     ASSERT_EQ(sh(exe + " sweep " + tiny + " --out " + (dir / "one").string() + " > /dev/null 2>&1"), 0);
     const std::string mpirun = std::string(MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 ";
     ASSERT_EQ(sh(mpirun + exe + " sweep " + tiny + " --out " + (dir / "two").string() + " > " +

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #endif
 
+#include "../support/scratch_dir.hpp"
 #include "../support/two_body.hpp"
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/forces.hpp"
@@ -59,11 +60,11 @@ TEST(Restart, ResumedRunIsBitIdentical) {
 
     Simulation first(model(), start);
     first.run(T);
-    const auto path = (std::filesystem::temp_directory_path() / "graindrag_restart_test.bin").string();
+    const support::ScratchDir scratch("restart_test");
+    const auto path = (scratch.path() / "checkpoint.bin").string();
     io::write_checkpoint(path, first.checkpoint_state());
     Simulation resumed(model(), io::read_checkpoint(path));
     resumed.run(T);
-    std::filesystem::remove(path);
     ASSERT_GT(straight.neighbor_list().rebuild_count, 3u) << "the test should cross rebuilds";
     ASSERT_GT(straight.state().intruder.position.x, start.intruder.position.x);
     expect_identical(straight.state(), resumed.state());

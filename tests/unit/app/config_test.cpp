@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../../support/scratch_dir.hpp"
 #include "config.hpp"
 #include "graindrag/core/error.hpp"
 
@@ -37,7 +38,8 @@ TEST(Config, DefaultsAreThePaperSetup) {
 }
 
 TEST(Config, SetOverridesAndFilesOverrideOnlyWhatTheyName) {
-    const auto path = (std::filesystem::temp_directory_path() / "graindrag_cfg_test.toml").string();
+    const support::ScratchDir scratch("cfg_test");
+    const auto path = (scratch.path() / "overrides.toml").string();
     std::ofstream(path) << "[intruder]\ndrag_force = 0.05\n[time]\ndt = 0.01\n";
     const auto c = load_config(path, {"system.n_grains=123", "system.boundary_y=periodic"});
     EXPECT_EQ(c.system.n_grains, 123u);
@@ -49,11 +51,11 @@ TEST(Config, SetOverridesAndFilesOverrideOnlyWhatTheyName) {
     const auto again = load_config_text(c.resolved_toml, "resolved", {});
     EXPECT_EQ(again.system.n_grains, 123u);
     EXPECT_DOUBLE_EQ(again.engine.dt, 0.01);
-    std::filesystem::remove(path);
 }
 
 TEST(Config, ErrorsNameKeyValueRangeAndOrigin) {
-    const auto path = (std::filesystem::temp_directory_path() / "graindrag_cfg_bad.toml").string();
+    const support::ScratchDir scratch("cfg_bad");
+    const auto path = (scratch.path() / "bad.toml").string();
     std::ofstream(path) << "[system]\n\npacking_fraction = 0.95\n";
     const auto e = error_of(path, {});
     EXPECT_NE(e.find("system.packing_fraction = 0.95"), std::string::npos) << e;
@@ -65,5 +67,4 @@ TEST(Config, ErrorsNameKeyValueRangeAndOrigin) {
     EXPECT_NE(error_of(std::nullopt, {"contact.damping=viscous"}).find("\"constant\""), std::string::npos);
     EXPECT_NE(error_of(std::nullopt, {"time.dt=0.5"}).find("t_c,min/10"), std::string::npos);
     EXPECT_EQ(error_of(std::nullopt, {"time.dt=0.5", "time.allow_large_dt=true"}), "");
-    std::filesystem::remove(path);
 }
