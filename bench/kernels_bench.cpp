@@ -62,18 +62,13 @@ static void BM_KickDrift(benchmark::State& b) {
 }
 BENCHMARK(BM_KickDrift);
 
-// Argument 1: with basal friction (a square root and a division per eight grains and kick, as
-// long as one of them moves); 0: without. Their ratio is what the friction costs the pass. μ_b g
-// is 10⁻⁴ of the paper's here, so that the grains (|v| ~ 0.01) keep moving over the benchmark's
-// ~10⁵ kicks instead of coming to rest, which would let the pass skip the friction.
 static void BM_KickDriftFused(benchmark::State& b) {
     State s = paper_bed();
     const auto reference = s.disks.position;
-    const double mu_b_g = b.range(0) != 0 ? 2e-9 : 0.0;
-    for (auto _ : b) benchmark::DoNotOptimize(kick_drift_disks(s.box, s.disks, 0.02, mu_b_g, 1e-9, reference));
+    for (auto _ : b) benchmark::DoNotOptimize(kick_drift_disks(s.box, s.disks, 0.02, 2e-5, 1e-9, reference));
     b.SetItemsProcessed(b.iterations() * static_cast<std::int64_t>(s.disks.n_mobile));
 }
-BENCHMARK(BM_KickDriftFused)->ArgName("friction")->Arg(0)->Arg(1);
+BENCHMARK(BM_KickDriftFused);
 
 static void BM_DiskEllipseContact(benchmark::State& b) {
     Rng rng(1);
