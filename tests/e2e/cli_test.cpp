@@ -234,6 +234,17 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     const std::string lines = slurp(dir / "a" / "fields" / "streamlines.csv");
     for (const char* source : {"\nsimulation,", "\nperfect_fluid,", "\nstokes_exact,", "\nstokes_raynor_table,"})
         EXPECT_NE(lines.find(source), std::string::npos) << source;
+    // The near-field comparison: each theory's velocity and direction against the simulation,
+    // in front and behind, over nodes where both are defined (finite, and directions within π).
+    const auto field_dev = analysis.find("\"flow_field_deviation_from_simulation\"");
+    ASSERT_NE(field_dev, std::string::npos) << analysis;
+    for (const char* key : {"front_rms_over_v", "back_rms_over_v", "front_angle_rms", "back_angle_rms"}) {
+        const double value = manifest_number(analysis.substr(field_dev), key);
+        EXPECT_TRUE(std::isfinite(value)) << key;
+        EXPECT_GE(value, 0.0) << key;
+        if (std::string(key).find("angle") != std::string::npos) EXPECT_LE(value, 3.1416) << key;
+    }
+    EXPECT_GT(manifest_number(analysis.substr(field_dev), "front_nodes"), 50.0);
     EXPECT_EQ(run("fields " + (dir / "nowhere").string(), dir).status, 2);
     // An ensemble of two runs (here the straight and the resumed one, the same fields): one
     // analysis of their average in --out, which is required.

@@ -298,6 +298,22 @@ int fields_command(const FieldsOptions& opt) {
         }
         summary["streamline_deviation_from_simulation"] = deviation;
         summary["streamline_min_density"] = min_density;
+        // The whole near field: |u_theory − u_simulation|/V and the angle between them (the
+        // streamlines' direction), RMS over the grid nodes within 2 R1 of the centre where both
+        // are defined, in front (x > 0) and behind (x < 0).
+        std::vector<Vec2> near_nodes;
+        const double near_radius = 2.0 * r1;
+        for (std::size_t l = 0; l < g.ny; ++l)
+            for (std::size_t k = 0; k < g.nx; ++k)
+                if (norm(g.node(k, l)) <= near_radius) near_nodes.push_back(g.node(k, l));
+        nlohmann::json field_deviation{{"radius", near_radius}};
+        for (std::size_t src = 1; src < sources.size(); ++src) {
+            const auto d = analysis::rms_difference(sources[src].second, simulation, near_nodes);
+            field_deviation[sources[src].first] = {
+                {"front_rms_over_v", d.front_rms / v}, {"front_angle_rms", d.front_angle_rms}, {"front_nodes", d.front_points},
+                {"back_rms_over_v", d.back_rms / v}, {"back_angle_rms", d.back_angle_rms}, {"back_nodes", d.back_points}};
+        }
+        summary["flow_field_deviation_from_simulation"] = field_deviation;
     }
 
     // The conformal map of the perfect fluid (paper Fig. 4): circles |ζ| = r >= c (kind 0; the

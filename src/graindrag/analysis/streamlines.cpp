@@ -39,4 +39,33 @@ std::vector<Vec2> trace_streamline(const VelocityField& u, Vec2 seed, const Stre
     return line;
 }
 
+FieldDifference rms_difference(const VelocityField& a, const VelocityField& b, std::span<const Vec2> points) {
+    double sum2[2] = {0.0, 0.0}, angle2[2] = {0.0, 0.0};
+    std::size_t count[2] = {0, 0}, angles[2] = {0, 0};
+    for (const Vec2 p : points) {
+        if (p.x == 0.0) continue;
+        const auto u = a(p), v = b(p);
+        if (!u || !v) continue;
+        const int side = p.x > 0.0 ? 0 : 1;
+        sum2[side] += norm2(*u - *v);
+        ++count[side];
+        if (norm2(*u) > 0.0 && norm2(*v) > 0.0) {
+            const double angle = std::atan2(cross(*u, *v), dot(*u, *v));
+            angle2[side] += angle * angle;
+            ++angles[side];
+        }
+    }
+    const auto rms = [](double sum, std::size_t n) {
+        return n > 0 ? std::sqrt(sum / static_cast<double>(n)) : std::numeric_limits<double>::quiet_NaN();
+    };
+    FieldDifference d;
+    d.front_points = count[0];
+    d.back_points = count[1];
+    d.front_rms = rms(sum2[0], count[0]);
+    d.back_rms = rms(sum2[1], count[1]);
+    d.front_angle_rms = rms(angle2[0], angles[0]);
+    d.back_angle_rms = rms(angle2[1], angles[1]);
+    return d;
+}
+
 }  // namespace graindrag::analysis

@@ -2,8 +2,11 @@
 // Streamlines of a planar velocity field, traced by arc length with RK4 (analysis layer).
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "graindrag/core/vec2.hpp"
@@ -26,5 +29,18 @@ struct StreamlineLimits {
 /// is the first point; an undefined or stagnant seed gives just the seed.
 /// Throws ConfigError unless step > 0 and max_length > 0.
 std::vector<Vec2> trace_streamline(const VelocityField& u, Vec2 seed, const StreamlineLimits& limits);
+
+/// The RMS of |a − b|, and of the angle between a and b (what streamlines show), over sample
+/// points, for the points in front of a body moving along +x (x > 0) and behind it (x < 0)
+/// apart. A point counts where both fields are defined (for the angle: and non-zero); points on
+/// x = 0 count on neither side. NaN for a side without points.
+struct FieldDifference {
+    double front_rms = std::numeric_limits<double>::quiet_NaN();  ///< [units of u]
+    double back_rms = std::numeric_limits<double>::quiet_NaN();
+    double front_angle_rms = std::numeric_limits<double>::quiet_NaN();  ///< [rad]
+    double back_angle_rms = std::numeric_limits<double>::quiet_NaN();
+    std::size_t front_points = 0, back_points = 0;
+};
+FieldDifference rms_difference(const VelocityField& a, const VelocityField& b, std::span<const Vec2> points);
 
 }  // namespace graindrag::analysis
