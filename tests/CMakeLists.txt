@@ -16,6 +16,7 @@ add_executable(graindrag_unit_tests
   unit/io/lammps_data_test.cpp
   unit/io/csv_state_test.cpp
   unit/io/snapshot_writer_test.cpp
+  unit/io/timeseries_test.cpp
   unit/app/config_test.cpp
   unit/theory/collision_model_test.cpp
   unit/theory/flow_past_ellipse_test.cpp
@@ -44,7 +45,7 @@ target_compile_definitions(graindrag_e2e_tests PRIVATE GRAINDRAG_EXE="$<TARGET_F
 if(GRAINDRAG_ENABLE_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(graindrag_e2e_tests PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-target_link_libraries(graindrag_e2e_tests PRIVATE GTest::gtest_main)
+target_link_libraries(graindrag_e2e_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_features(graindrag_e2e_tests PRIVATE cxx_std_20)  # clang 14 defaults to C++14
 add_dependencies(graindrag_e2e_tests graindrag)
 gtest_discover_tests(graindrag_e2e_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
@@ -70,4 +71,4 @@ add_test(NAME bench_compare_lammps_smoke
           ${PROJECT_SOURCE_DIR}/bench/compare-lammps --n 1000 --steps 100 --repeats 1 --no-install
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/compare-smoke)
 set_tests_properties(bench_compare_lammps_smoke PROPERTIES LABELS e2e TIMEOUT 300 SKIP_RETURN_CODE 77
-  PASS_REGULAR_EXPRESSION "cross-check.*step  1000 .*stress cross-check.*step  1000  p [0-9]")
+  PASS_REGULAR_EXPRESSION "cross-check.*step  1000 .*stress cross-check.*step  1000  p -?[0-9].*step 0 without friction: p -?[0-9.e+-]+ vs -?[0-9.e+-]+, largest component difference [0-9.]+e-(1[0-9]|[2-9][0-9]) p")

@@ -24,10 +24,13 @@ void TimeseriesWriter::require_columns(const std::string& path, bool bed_stress)
     std::ifstream in(path);
     std::string first;
     if (!in || !std::getline(in, first) || first.empty()) return;  // nothing written yet
-    if (first != header(bed_stress))
-        throw ConfigError(fmt::format(
-            "output.bed_stress = {}: {} has the columns of output.bed_stress = {}; a resumed run "
-            "keeps the value it began with", bed_stress, path, !bed_stress));
+    if (first == header(bed_stress)) return;
+    if (first == header(!bed_stress))
+        throw ConfigError(fmt::format("output.bed_stress = {}: must be {}, the value the run began with "
+                                      "({} has {} stress columns)",
+                                      bed_stress, !bed_stress, path, bed_stress ? "no" : "its"));
+    throw ConfigError(fmt::format("{}: its first line is not a graindrag timeseries header (\"{}\"); "
+                                  "resume only a run directory graindrag wrote", path, first.substr(0, 120)));
 }
 
 TimeseriesWriter::TimeseriesWriter(const std::string& path, bool append, bool bed_stress)

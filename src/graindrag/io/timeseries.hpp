@@ -20,14 +20,16 @@ namespace graindrag::io {
 class TimeseriesWriter {
 public:
     /// Opens `path`; `append` continues an existing file (restart) without a new header, and
-    /// throws IoError if that file's header has other columns (output.bed_stress changed).
+    /// throws ConfigError (require_columns) if that file's header has other columns.
     TimeseriesWriter(const std::string& path, bool append, bool bed_stress = false);
     void write(const engine::Simulation& sim);
     void flush() { os_.flush(); }
     /// The header line (without its newline).
     [[nodiscard]] static std::string header(bool bed_stress);
-    /// Throws ConfigError naming output.bed_stress if the file at `path` exists, is not empty,
-    /// and its header is not header(bed_stress): a resume must write the columns the run began with.
+    /// Throws ConfigError if the file at `path` exists, is not empty, and its header is not
+    /// header(bed_stress): naming output.bed_stress and the value the run began with when the
+    /// header is the other one, the file when it is neither. A resume must write the columns the
+    /// run began with. A missing or empty file (a run killed before its first flush) passes.
     static void require_columns(const std::string& path, bool bed_stress);
 
 private:

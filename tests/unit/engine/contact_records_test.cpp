@@ -141,6 +141,9 @@ TEST(MeanContactStress, AntisymmetricPartIsTheContactTorques) {
         torque_scale += std::abs(s.disks.load[i].torque);
     }
     ASSERT_GT(torque_scale, 1e-3);  // the springs make torques worth checking
+    // ... and a net torque far above the tolerance, so that a wrong sign or swapped components
+    // of the antisymmetric part cannot pass.
+    ASSERT_GT(std::abs(torque_sum), 1e-6 * torque_scale) << torque_sum << " of " << torque_scale;
     EXPECT_NEAR(area * (st.xy - st.yx), -torque_sum, 1e-12 * torque_scale);
     EXPECT_GT(st.xx + st.yy, 0.0);
 }
