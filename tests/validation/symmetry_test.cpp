@@ -33,8 +33,10 @@ State mirrored(State s) {
 
 // The paper's model in miniature (walls, basal friction, friction, a pulled ellipse tilted by
 // 0.3 rad so that it turns, random start velocities): after 3000 steps the mirrored run is the
-// mirror image of the run, to 1e-9 d (a chiral slip, e.g. a sign in the tangential force, the
-// torque or the ellipse geometry that does not flip with y, breaks this at once).
+// mirror image of the run bit for bit. IEEE rounding is symmetric under a change of sign and
+// every sum runs in the same order in both runs (the list is sorted by pair, not by cell), so
+// nothing may differ; a chiral slip (a sign in the tangential force, the torque or the
+// ellipse geometry that does not flip with y) or an asymmetric treatment of ±y breaks it.
 TEST(Symmetry, MirroredBedRunsIntoTheMirroredState) {
     SystemParams sys{.n_grains = 400};
     IntruderParams in{.angle = 0.3, .drag_force = 0.1};
@@ -49,14 +51,21 @@ TEST(Symmetry, MirroredBedRunsIntoTheMirroredState) {
     const State& sa = a.state();
     const State& sb = b.state();
     ASSERT_GT(std::abs(sa.intruder.angle - 0.3), 1e-3) << "the intruder should have turned";
-    double worst = 0.0;
+    double worst = 0.0;  // reported on failure: 0 means only the sign of a zero differs
+    std::size_t mismatches = 0;
     for (std::size_t i = 0; i < sa.disks.size(); ++i) {
+        const bool same = sa.disks.position[i].x == sb.disks.position[i].x &&
+                          sa.disks.position[i].y == -sb.disks.position[i].y &&
+                          sa.disks.velocity[i].x == sb.disks.velocity[i].x &&
+                          sa.disks.velocity[i].y == -sb.disks.velocity[i].y &&
+                          sa.disks.angular_velocity[i] == -sb.disks.angular_velocity[i];
+        if (!same) ++mismatches;
         worst = std::max(worst, std::abs(sa.disks.position[i].x - sb.disks.position[i].x));
         worst = std::max(worst, std::abs(sa.disks.position[i].y + sb.disks.position[i].y));
-        EXPECT_NEAR(sa.disks.angular_velocity[i], -sb.disks.angular_velocity[i], 1e-9) << "disk " << i;
     }
-    EXPECT_LT(worst, 1e-9);
-    EXPECT_NEAR(sa.intruder.position.x, sb.intruder.position.x, 1e-9);
-    EXPECT_NEAR(sa.intruder.position.y, -sb.intruder.position.y, 1e-9);
-    EXPECT_NEAR(sa.intruder.angle, -sb.intruder.angle, 1e-9);
+    EXPECT_EQ(mismatches, 0u) << "largest position difference " << worst << " d";
+    EXPECT_EQ(sa.intruder.position.x, sb.intruder.position.x);
+    EXPECT_EQ(sa.intruder.position.y, -sb.intruder.position.y);
+    EXPECT_EQ(sa.intruder.angle, -sb.intruder.angle);
+    EXPECT_EQ(sa.intruder.angular_velocity, -sb.intruder.angular_velocity);
 }
