@@ -60,6 +60,7 @@ add_library(graindrag_io STATIC
   graindrag/io/lammps_data.cpp
   graindrag/io/csv_state.cpp
   graindrag/io/snapshot_writer.cpp
+  graindrag/io/contact_network.cpp
   graindrag/io/checkpoint.cpp
   graindrag/io/timeseries.cpp)
 add_library(graindrag::io ALIAS graindrag_io)

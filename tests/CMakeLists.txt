@@ -17,6 +17,7 @@ add_executable(graindrag_unit_tests
   unit/io/csv_state_test.cpp
   unit/io/snapshot_writer_test.cpp
   unit/io/timeseries_test.cpp
+  unit/io/contact_network_test.cpp
   unit/app/config_test.cpp
   unit/theory/collision_model_test.cpp
   unit/theory/flow_past_ellipse_test.cpp

@@ -241,6 +241,9 @@ void fill_run(const Getter& g, RunConfig& c) {
     c.output.write_vtk = fmt_choice != "dump";
     c.output.progress = choice(g, "output", "progress", {"auto", "bar", "lines", "none"});
     c.output.bed_stress = g.flag("output", "bed_stress");
+    const auto contacts_choice = choice(g, "output", "contacts", {"none", "vtk", "csv", "both"});
+    c.output.write_contacts_vtk = contacts_choice == "vtk" || contacts_choice == "both";
+    c.output.write_contacts_csv = contacts_choice == "csv" || contacts_choice == "both";
     c.fields.enabled = g.flag("fields", "enabled");
     c.fields.start_step = count(g, "fields", "start_step", 0);
     c.fields.every = count(g, "fields", "every", 1);

@@ -20,6 +20,8 @@ struct OutputParams {
     bool write_dump = true;
     bool write_vtk = false;
     bool bed_stress = false;  ///< timeseries.csv carries the bed's mean contact stress
+    bool write_contacts_vtk = false;  ///< each snapshot also writes its contact network (output.contacts)
+    bool write_contacts_csv = false;
     std::string progress = "auto";
 };
 

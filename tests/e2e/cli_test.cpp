@@ -195,6 +195,57 @@ TEST(Cli, BedStressColumnsSurviveAResume) {
     EXPECT_GE(pressed, 12);
 }
 
+// output.contacts: each snapshot's contact network. At a step with both a snapshot and a
+// timeseries row, the CSV holds exactly the row's grain–grain and grain–intruder contacts
+// (touching depends on the positions only), and its forces on the intruder add up to the row's
+// contact force (to 1%: the rows' dashpots see the full-step velocities, the force pass the
+// half-step ones).
+TEST(Cli, ContactNetworkMatchesTheTimeseries) {
+    const graindrag::support::ScratchDir scratch_dir("e2e_contacts");
+    const fs::path& dir = scratch_dir.path();
+    const auto r = run("run " + small + "--set time.steps=1200 --set output.snapshot_every=600 "
+                       "--set output.contacts=both --out " + (dir / "a").string(), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* f : {"frame_000000000_contacts.vtk", "frame_000000600_contacts.csv", "frame_000001200_contacts.vtk",
+                          "frame_000001200_contacts.csv"})
+        EXPECT_TRUE(fs::exists(dir / "a" / "snapshots" / f)) << f;
+    std::ifstream ts(dir / "a" / "timeseries.csv");
+    std::string line;
+    std::getline(ts, line);
+    std::vector<double> row;
+    while (std::getline(ts, line))
+        if (line.rfind("1200,", 0) == 0) {
+            std::stringstream cells(line);
+            for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+        }
+    ASSERT_EQ(row.size(), 16u);
+    std::ifstream csv(dir / "a" / "snapshots" / "frame_000001200_contacts.csv");
+    std::getline(csv, line);
+    EXPECT_EQ(line, "id1,id2,kind,x1,y1,x2,y2,fx,fy,force_normal,force_tangential");
+    int grain_contacts = 0, intruder_contacts = 0;
+    double fx = 0.0, fy = 0.0;
+    while (std::getline(csv, line)) {
+        std::vector<double> c;
+        std::stringstream cells(line);
+        for (std::string v; std::getline(cells, v, ',');) c.push_back(std::stod(v));
+        ASSERT_EQ(c.size(), 11u) << line;
+        if (c[1] == 0.0) {
+            ++intruder_contacts;
+            fx -= c[7];  // the grain's force is on the grain; the intruder feels the opposite
+            fy -= c[8];
+        } else {
+            ++grain_contacts;
+        }
+    }
+    EXPECT_EQ(grain_contacts, static_cast<int>(row[15]));
+    EXPECT_EQ(intruder_contacts, static_cast<int>(row[11]));
+    ASSERT_GT(intruder_contacts, 0);
+    const double scale = std::hypot(row[8], row[9]);
+    ASSERT_GT(scale, 1e-3);
+    EXPECT_NEAR(fx, row[8], 1e-2 * scale);
+    EXPECT_NEAR(fy, row[9], 1e-2 * scale);
+}
+
 // Coarse-grained fields: the files appear, the averages of a run resumed half-way are those of
 // the straight run (the accumulator travels with the checkpoint), and a resume that changes the
 // grid is refused.

@@ -21,8 +21,10 @@
 #include "config.hpp"
 #include "field_sampler.hpp"
 #include "graindrag/core/error.hpp"
+#include "graindrag/engine/contact_records.hpp"
 #include "graindrag/engine/simulation.hpp"
 #include "graindrag/io/checkpoint.hpp"
+#include "graindrag/io/contact_network.hpp"
 #include "graindrag/io/csv_state.hpp"
 #include "graindrag/io/lammps_data.hpp"
 #include "graindrag/io/snapshot_writer.hpp"
@@ -94,6 +96,17 @@ void write_snapshot(const RunDirectory& dir, const RunConfig& cfg, const engine:
         io::write_vtk((dir.snapshots() / (name + ".vtk")).string(), s);
         if (s.intruder.present) io::write_intruder_vtk((dir.snapshots() / (name + "_intruder.vtk")).string(), s);
     }
+}
+
+/// The contact network of the simulation's state, beside the snapshot `name` (output.contacts).
+void write_contact_network(const RunDirectory& dir, const RunConfig& cfg, const engine::Simulation& sim,
+                           const std::string& name) {
+    if (!cfg.output.write_contacts_vtk && !cfg.output.write_contacts_csv) return;
+    const auto contacts = engine::contact_records(sim.params(), sim.state(), sim.neighbor_list());
+    if (cfg.output.write_contacts_vtk)
+        io::write_contacts_vtk((dir.snapshots() / (name + "_contacts.vtk")).string(), sim.state(), contacts);
+    if (cfg.output.write_contacts_csv)
+        io::write_contacts_csv((dir.snapshots() / (name + "_contacts.csv")).string(), sim.state(), contacts);
 }
 
 struct RunRecord {
@@ -224,6 +237,7 @@ int run_command(const RunOptions& opt) {
     if (!resuming) {
         series.write(sim);
         write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
+        write_contact_network(dir, cfg, sim, fmt::format("frame_{:09}", sim.state().step));
         if (fields && fields->due(sim.state().step)) fields->sample(sim);  // a resume sampled it before
     }
     rec.x_start = sim.state().intruder.position.x;
@@ -266,8 +280,10 @@ int run_command(const RunOptions& opt) {
                 sim.check_finite();
                 series.write(sim);
             }
-            if (out.snapshot_every > 0 && s % out.snapshot_every == 0)
+            if (out.snapshot_every > 0 && s % out.snapshot_every == 0) {
                 write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", s));
+                write_contact_network(dir, cfg, sim, fmt::format("frame_{:09}", s));
+            }
             if (s % out.checkpoint_every == 0) {
                 sim.check_finite();
                 series.flush();  // on disk at least as far as the checkpoint (a resume truncates to it)
@@ -289,8 +305,10 @@ int run_command(const RunOptions& opt) {
     series.flush();
     write_checkpoint();
     if (fields) fields->write(dir.root, cfg);
-    if (out.snapshot_every == 0 || sim.state().step % out.snapshot_every != 0)
+    if (out.snapshot_every == 0 || sim.state().step % out.snapshot_every != 0) {
         write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
+        write_contact_network(dir, cfg, sim, fmt::format("frame_{:09}", sim.state().step));
+    }
     io::write_lammps_data(dir.final_data().string(), sim.state());
     finish_manifest(rec, dir, sim, sim.state().step - first, loop, wall(), "finished");
     write_summary(dir, sim, rec, opt.quiet);
