@@ -42,7 +42,8 @@ gtest_discover_tests(graindrag_validation_tests PROPERTIES LABELS validation DIS
 
 add_executable(graindrag_e2e_tests e2e/cli_test.cpp e2e/sweep_test.cpp)
 target_compile_definitions(graindrag_e2e_tests PRIVATE GRAINDRAG_EXE="$<TARGET_FILE:graindrag>"
-  TINY_SWEEP="${CMAKE_CURRENT_SOURCE_DIR}/e2e/tiny_sweep.toml")
+  TINY_SWEEP="${CMAKE_CURRENT_SOURCE_DIR}/e2e/tiny_sweep.toml"
+  FIGURE_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts/figures")
 if(GRAINDRAG_ENABLE_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(graindrag_e2e_tests PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

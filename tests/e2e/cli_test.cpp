@@ -244,6 +244,14 @@ TEST(Cli, ContactNetworkMatchesTheTimeseries) {
     ASSERT_GT(scale, 1e-3);
     EXPECT_NEAR(fx, row[8], 1e-2 * scale);
     EXPECT_NEAR(fy, row[9], 1e-2 * scale);
+    // The drawing script reads it, with the intruder from the run directory.
+    const fs::path png = dir / "network.png";
+    const std::string draw = std::string("/usr/bin/python3 ") + FIGURE_SCRIPTS + "/contact_network.py --input " +
+                             (dir / "a" / "snapshots" / "frame_000001200_contacts.csv").string() + " --output " +
+                             png.string() + " --half-width 15 > " + (dir / "draw.txt").string() + " 2>&1";
+    ASSERT_EQ(std::system(draw.c_str()), 0) << slurp(dir / "draw.txt");
+    EXPECT_GT(fs::file_size(png), 10000u);
+    EXPECT_TRUE(fs::exists(dir / "network.pdf"));
 }
 
 // Coarse-grained fields: the files appear, the averages of a run resumed half-way are those of
