@@ -46,6 +46,14 @@ std::string slurp(const fs::path& p) {
 
 const std::string small = "--set system.n_grains=300 --set output.progress=none ";
 
+/// The numbers of one CSV row.
+std::vector<double> csv_numbers(const std::string& line) {
+    std::vector<double> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+    return cells;
+}
+
 /// The number after "key": in a manifest (NaN if absent).
 double manifest_number(const std::string& manifest, const std::string& key) {
     const auto at = manifest.find("\"" + key + "\":");
@@ -182,9 +190,7 @@ TEST(Cli, BedStressColumnsSurviveAResume) {
     EXPECT_NE(header.find(",n_grain_contacts,stress_xx,stress_yy,stress_xy,stress_yx"), std::string::npos) << header;
     int rows = 0, pressed = 0;
     while (std::getline(ts, line)) {
-        std::vector<double> cells;
-        std::stringstream row(line);
-        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+        const std::vector<double> cells = csv_numbers(line);
         ASSERT_EQ(cells.size(), 20u) << line;
         for (double c : cells) EXPECT_TRUE(std::isfinite(c)) << line;
         const double trace = cells[16] + cells[17];
@@ -214,10 +220,7 @@ TEST(Cli, ContactNetworkMatchesTheTimeseries) {
     std::getline(ts, line);
     std::vector<double> row;
     while (std::getline(ts, line))
-        if (line.rfind("1200,", 0) == 0) {
-            std::stringstream cells(line);
-            for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
-        }
+        if (line.rfind("1200,", 0) == 0) row = csv_numbers(line);
     ASSERT_EQ(row.size(), 16u);
     std::ifstream csv(dir / "a" / "snapshots" / "frame_000001200_contacts.csv");
     std::getline(csv, line);
@@ -225,9 +228,7 @@ TEST(Cli, ContactNetworkMatchesTheTimeseries) {
     int grain_contacts = 0, intruder_contacts = 0;
     double fx = 0.0, fy = 0.0;
     while (std::getline(csv, line)) {
-        std::vector<double> c;
-        std::stringstream cells(line);
-        for (std::string v; std::getline(cells, v, ',');) c.push_back(std::stod(v));
+        const std::vector<double> c = csv_numbers(line);
         ASSERT_EQ(c.size(), 11u) << line;
         if (c[1] == 0.0) {
             ++intruder_contacts;
