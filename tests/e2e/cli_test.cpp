@@ -16,8 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/scratch_dir.hpp"
+#include "../support/text.hpp"
 
 namespace fs = std::filesystem;
+using graindrag::support::csv_numbers;
+using graindrag::support::read_all;
 
 namespace {
 const std::string exe = GRAINDRAG_EXE;
@@ -37,22 +40,8 @@ Result run(const std::string& args, const fs::path& dir) {
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, buf.str()};
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream buf;
-    buf << in.rdbuf();
-    return buf.str();
-}
 
 const std::string small = "--set system.n_grains=300 --set output.progress=none ";
-
-/// The numbers of one CSV row.
-std::vector<double> csv_numbers(const std::string& line) {
-    std::vector<double> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
-    return cells;
-}
 
 /// The number after "key": in a manifest (NaN if absent).
 double manifest_number(const std::string& manifest, const std::string& key) {
@@ -141,7 +130,7 @@ TEST(Cli, SmallRunDragsTheIntruderForward) {
     for (int c = 0; c < 3; ++c) std::getline(row, cell, ',');
     EXPECT_GT(std::stod(cell), 0.5) << "intruder x after 4000 steps";
     EXPECT_LT(max_overlap, 0.1);
-    const std::string manifest = slurp(out / "manifest.json");
+    const std::string manifest = read_all(out / "manifest.json");
     EXPECT_NE(manifest.find("\"status\": \"finished\""), std::string::npos);
     // The rates are of the time loop alone; the final outputs count in wall_time_s only.
     const double loop = manifest_number(manifest, "loop_time_s"), wall = manifest_number(manifest, "wall_time_s");
@@ -160,8 +149,8 @@ TEST(Cli, ResumeGivesBitIdenticalFinalState) {
     ASSERT_EQ(run("run " + common + "--set time.steps=800 --out " + (dir / "b").string(), dir).status, 0);
     const auto r = run("run --resume " + (dir / "b").string() + " --set time.steps=1600 --set output.progress=none", dir);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(slurp(dir / "a" / "final.data"), slurp(dir / "b" / "final.data"));
-    EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
+    EXPECT_EQ(read_all(dir / "a" / "final.data"), read_all(dir / "b" / "final.data"));
+    EXPECT_EQ(read_all(dir / "a" / "timeseries.csv"), read_all(dir / "b" / "timeseries.csv"));
 }
 
 // output.bed_stress: four more columns, the bed's contact stress (positive trace in a bed pressed
@@ -174,15 +163,15 @@ TEST(Cli, BedStressColumnsSurviveAResume) {
                                        "--set output.bed_stress=true ";
     ASSERT_EQ(run("run " + common + "--set time.steps=1600 --out " + (dir / "a").string(), dir).status, 0);
     ASSERT_EQ(run("run " + common + "--set time.steps=800 --out " + (dir / "b").string(), dir).status, 0);
-    const std::string before = slurp(dir / "b" / "timeseries.csv");
+    const std::string before = read_all(dir / "b" / "timeseries.csv");
     const auto refused = run("run --resume " + (dir / "b").string() +
                              " --set time.steps=1600 --set output.bed_stress=false --set output.progress=none", dir);
     EXPECT_EQ(refused.status, 2);
     EXPECT_NE(refused.err.find("output.bed_stress"), std::string::npos) << refused.err;
-    EXPECT_EQ(slurp(dir / "b" / "timeseries.csv"), before);
+    EXPECT_EQ(read_all(dir / "b" / "timeseries.csv"), before);
     const auto r = run("run --resume " + (dir / "b").string() + " --set time.steps=1600 --set output.progress=none", dir);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
+    EXPECT_EQ(read_all(dir / "a" / "timeseries.csv"), read_all(dir / "b" / "timeseries.csv"));
 
     std::ifstream ts(dir / "a" / "timeseries.csv");
     std::string header, line;
@@ -204,8 +193,8 @@ TEST(Cli, BedStressColumnsSurviveAResume) {
 // output.contacts: each snapshot's contact network. At a step with both a snapshot and a
 // timeseries row, the CSV holds exactly the row's grain–grain and grain–intruder contacts
 // (touching depends on the positions only), and its forces on the intruder add up to the row's
-// contact force (to 1%: the rows' dashpots see the full-step velocities, the force pass the
-// half-step ones).
+// contact force to 3·10⁻³ of it: the files' dashpots see the full-step velocities, the force
+// pass the half-step ones, which changes each dashpot force by about γ dt/2 = 2.4·10⁻³ of itself.
 TEST(Cli, ContactNetworkMatchesTheTimeseries) {
     const graindrag::support::ScratchDir scratch_dir("e2e_contacts");
     const fs::path& dir = scratch_dir.path();
@@ -243,14 +232,14 @@ TEST(Cli, ContactNetworkMatchesTheTimeseries) {
     ASSERT_GT(intruder_contacts, 0);
     const double scale = std::hypot(row[8], row[9]);
     ASSERT_GT(scale, 1e-3);
-    EXPECT_NEAR(fx, row[8], 1e-2 * scale);
-    EXPECT_NEAR(fy, row[9], 1e-2 * scale);
+    EXPECT_NEAR(fx, row[8], 3e-3 * scale);
+    EXPECT_NEAR(fy, row[9], 3e-3 * scale);
     // The drawing script reads it, with the intruder from the run directory.
     const fs::path png = dir / "network.png";
     const std::string draw = std::string("/usr/bin/python3 ") + FIGURE_SCRIPTS + "/contact_network.py --input " +
                              (dir / "a" / "snapshots" / "frame_000001200_contacts.csv").string() + " --output " +
                              png.string() + " --half-width 15 > " + (dir / "draw.txt").string() + " 2>&1";
-    ASSERT_EQ(std::system(draw.c_str()), 0) << slurp(dir / "draw.txt");
+    ASSERT_EQ(std::system(draw.c_str()), 0) << read_all(dir / "draw.txt");
     EXPECT_GT(fs::file_size(png), 10000u);
     EXPECT_TRUE(fs::exists(dir / "network.pdf"));
 }
@@ -270,11 +259,11 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* f : {"fields/fields.csv", "fields/fields.vtk", "fields/fields.json", "fields/sums.bin"})
         EXPECT_TRUE(fs::exists(dir / "a" / f)) << f;
-    EXPECT_EQ(slurp(dir / "a" / "fields" / "fields.csv"), slurp(dir / "b" / "fields" / "fields.csv"));
-    const std::string meta = slurp(dir / "a" / "fields" / "fields.json");
+    EXPECT_EQ(read_all(dir / "a" / "fields" / "fields.csv"), read_all(dir / "b" / "fields" / "fields.csv"));
+    const std::string meta = read_all(dir / "a" / "fields" / "fields.json");
     EXPECT_EQ(manifest_number(meta, "snapshots"), 8.0);  // steps 200, 400, ..., 1600
     EXPECT_EQ(manifest_number(meta, "first_sample_step"), 200.0);
-    EXPECT_EQ(slurp(dir / "a" / "fields" / "fields.json"), slurp(dir / "b" / "fields" / "fields.json"));
+    EXPECT_EQ(read_all(dir / "a" / "fields" / "fields.json"), read_all(dir / "b" / "fields" / "fields.json"));
     std::ifstream csv(dir / "a" / "fields" / "fields.csv");
     std::string header;
     std::getline(csv, header);
@@ -285,14 +274,14 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     ASSERT_EQ(analysed.status, 0) << analysed.err;
     for (const char* f : {"streamlines.csv", "mapping.csv", "surface.csv", "fourier.csv", "airy_field.csv", "analysis.json"})
         EXPECT_TRUE(fs::exists(dir / "a" / "fields" / f)) << f;
-    const std::string analysis = slurp(dir / "a" / "fields" / "analysis.json");
+    const std::string analysis = read_all(dir / "a" / "fields" / "analysis.json");
     EXPECT_GT(manifest_number(analysis, "condition_number"), 100.0) << analysis;
     EXPECT_LT(manifest_number(analysis, "condition_number"), 250.0) << analysis;
     std::ifstream fourier(dir / "a" / "fields" / "fourier.csv");
     int fourier_rows = -1;
     for (std::string l; std::getline(fourier, l);) ++fourier_rows;
     EXPECT_EQ(fourier_rows, 11);  // n = 0 … 10
-    const std::string lines = slurp(dir / "a" / "fields" / "streamlines.csv");
+    const std::string lines = read_all(dir / "a" / "fields" / "streamlines.csv");
     for (const char* source : {"\nsimulation,", "\nperfect_fluid,", "\nstokes_exact,", "\nstokes_raynor_table,"})
         EXPECT_NE(lines.find(source), std::string::npos) << source;
     // The near-field comparison: each theory's velocity and direction against the simulation,
@@ -315,7 +304,7 @@ TEST(Cli, FieldsAreWrittenAndAResumeContinuesTheSameAverages) {
     const auto ensemble = run("fields " + (dir / "a").string() + " " + (dir / "b").string() + " --out " +
                               (dir / "ensemble").string(), dir);
     ASSERT_EQ(ensemble.status, 0) << ensemble.err;
-    const std::string ens = slurp(dir / "ensemble" / "analysis.json");
+    const std::string ens = read_all(dir / "ensemble" / "analysis.json");
     EXPECT_EQ(manifest_number(ens, "snapshots"), 16.0) << ens;
     EXPECT_NEAR(manifest_number(ens, "condition_number"), manifest_number(analysis, "condition_number"), 1e-9);
     EXPECT_TRUE(fs::exists(dir / "ensemble" / "fields.csv"));
@@ -364,20 +353,20 @@ TEST(Cli, StartsFromLammpsDataAndCsvAndRunsWithoutIntruder) {
     const auto from_data = run("run " + small + "--set time.steps=200 --set init.file=" +
                                (dir / "a" / "final.data").string() + " --out " + (dir / "b").string(), dir);
     ASSERT_EQ(from_data.status, 0) << from_data.err;
-    EXPECT_NE(slurp(dir / "b" / "manifest.json").find("\"n_grains\": 300"), std::string::npos);
+    EXPECT_NE(read_all(dir / "b" / "manifest.json").find("\"n_grains\": 300"), std::string::npos);
     std::ofstream(dir / "grains.csv") << "x,y,diameter,vx,vy,omega\n0,0,1,0.1,0,0\n2,0,1.4,-0.1,0,0\n";
     const auto from_csv = run("run --set output.progress=none --set intruder.enabled=false --set system.boundary_y=periodic "
                               "--set system.box_length_x=20 --set system.box_length_y=20 --set time.steps=500 --set init.file=" +
                               (dir / "grains.csv").string() + " --out " + (dir / "c").string(), dir);
     ASSERT_EQ(from_csv.status, 0) << from_csv.err;
-    const std::string final_data = slurp(dir / "c" / "final.data");
+    const std::string final_data = read_all(dir / "c" / "final.data");
     EXPECT_NE(final_data.find("2 atoms"), std::string::npos) << final_data.substr(0, 400);
     // A packed bed's initial.data is already in graindrag's numbering: no map.
     const auto from_initial = run("run " + small + "--set time.steps=10 --set init.file=" +
                                   (dir / "a" / "initial.data").string() + " --out " + (dir / "d").string(), dir);
     ASSERT_EQ(from_initial.status, 0) << from_initial.err;
     EXPECT_FALSE(fs::exists(dir / "d" / "renumbering.csv"));
-    EXPECT_EQ(slurp(dir / "d" / "initial.data").substr(200), slurp(dir / "a" / "initial.data").substr(200));
+    EXPECT_EQ(read_all(dir / "d" / "initial.data").substr(200), read_all(dir / "a" / "initial.data").substr(200));
 }
 
 // Grains listed out of space-filling order are renumbered (init.renumber, the default), and
@@ -392,12 +381,12 @@ TEST(Cli, LoadedGrainsAreRenumberedWithAMapToTheFilesIds) {
                              "--set system.box_length_x=20 --set system.box_length_y=20 --set time.steps=10 --set init.file=" +
                              (dir / "grains.csv").string();
     ASSERT_EQ(run(args + " --out " + (dir / "a").string(), dir).status, 0);
-    EXPECT_EQ(slurp(dir / "a" / "renumbering.csv"), "id,input_id\n1,2\n2,3\n3,1\n");
-    const std::string initial = slurp(dir / "a" / "initial.data");
+    EXPECT_EQ(read_all(dir / "a" / "renumbering.csv"), "id,input_id\n1,2\n2,3\n3,1\n");
+    const std::string initial = read_all(dir / "a" / "initial.data");
     EXPECT_NE(initial.find("\n1 2 1.4 "), std::string::npos) << "grain 1 is the file's row 2 (1.4 d)";
     ASSERT_EQ(run(args + " --set init.renumber=false --out " + (dir / "b").string(), dir).status, 0);
     EXPECT_FALSE(fs::exists(dir / "b" / "renumbering.csv"));
-    EXPECT_NE(slurp(dir / "b" / "initial.data").find("\n2 2 1.4 "), std::string::npos) << "file order kept";
+    EXPECT_NE(read_all(dir / "b" / "initial.data").find("\n2 2 1.4 "), std::string::npos) << "file order kept";
 }
 
 // SIGINT mid-run writes a checkpoint and exits 130; resuming finishes the run and matches an
@@ -416,10 +405,10 @@ TEST(Cli, InterruptedRunCheckpointsAndResumesIdentically) {
     const int raw = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(raw));
     if (WEXITSTATUS(raw) == 0) GTEST_SKIP() << "the run finished before the signal (machine too fast)";
-    ASSERT_EQ(WEXITSTATUS(raw), 130) << slurp(dir / "err.txt");
-    EXPECT_NE(slurp(dir / "b" / "manifest.json").find("interrupted"), std::string::npos);
+    ASSERT_EQ(WEXITSTATUS(raw), 130) << read_all(dir / "err.txt");
+    EXPECT_NE(read_all(dir / "b" / "manifest.json").find("interrupted"), std::string::npos);
     ASSERT_EQ(run("run --resume " + (dir / "b").string() + " --set output.progress=none", dir).status, 0);
     ASSERT_EQ(run("run " + common + "--out " + (dir / "a").string(), dir).status, 0);
-    EXPECT_EQ(slurp(dir / "a" / "final.data"), slurp(dir / "b" / "final.data"));
-    EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
+    EXPECT_EQ(read_all(dir / "a" / "final.data"), read_all(dir / "b" / "final.data"));
+    EXPECT_EQ(read_all(dir / "a" / "timeseries.csv"), read_all(dir / "b" / "timeseries.csv"));
 }

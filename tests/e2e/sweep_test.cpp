@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "../support/scratch_dir.hpp"
+#include "../support/text.hpp"
 
 namespace fs = std::filesystem;
+using graindrag::support::read_all;
 
 namespace {
 const std::string exe = GRAINDRAG_EXE;
@@ -27,12 +29,6 @@ int sh(const std::string& cmd) {
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream b;
-    b << in.rdbuf();
-    return b.str();
-}
 
 /// sweep.csv as rows of column → text.
 std::vector<std::map<std::string, std::string>> table(const fs::path& csv) {
@@ -74,7 +70,7 @@ TEST(Sweep, TinySweepTableIsCompleteAndSpeedGrowsWithForce) {
         previous = v;
     }
     EXPECT_GT(previous, 0.0);
-    EXPECT_NE(slurp(dir / "s" / "drag_law.csv").find("alpha_model"), std::string::npos);
+    EXPECT_NE(read_all(dir / "s" / "drag_law.csv").find("alpha_model"), std::string::npos);
 }
 
 // Kill one worker mid-run (SIGKILL: no checkpoint on the way out), restart the sweep: the
@@ -83,7 +79,7 @@ TEST(Sweep, TinySweepTableIsCompleteAndSpeedGrowsWithForce) {
 TEST(Sweep, RestartAfterKilledWorkerSkipsFinishedAndResumes) {
     const graindrag::support::ScratchDir scratch_dir("sweep_kill");
     const fs::path& dir = scratch_dir.path();
-    std::string plan = slurp(tiny);
+    std::string plan = read_all(tiny);
     plan.replace(plan.find("workers = 2"), 11, "workers = 1");
     plan.replace(plan.find("steps = 3000"), 12, "steps = 40000");
     std::ofstream(dir / "plan.toml") << plan;
@@ -96,26 +92,26 @@ TEST(Sweep, RestartAfterKilledWorkerSkipsFinishedAndResumes) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (!fs::exists(victim) && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    ASSERT_TRUE(fs::exists(victim)) << slurp(dir / "log1");
+    ASSERT_TRUE(fs::exists(victim)) << read_all(dir / "log1");
     sh("pkill -KILL -f '" + (out / "points" / "p0001").string() + "'");  // only this test's worker
     while (!fs::exists(dir / "rc1") && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ASSERT_TRUE(fs::exists(dir / "rc1"));
-    EXPECT_EQ(std::stoi(slurp(dir / "rc1")), 1) << "one point unfinished: " << slurp(dir / "log1");
-    const std::string p0 = slurp(out / "points" / "p0000" / "manifest.json");
-    const std::string p2 = slurp(out / "points" / "p0002" / "manifest.json");
+    EXPECT_EQ(std::stoi(read_all(dir / "rc1")), 1) << "one point unfinished: " << read_all(dir / "log1");
+    const std::string p0 = read_all(out / "points" / "p0000" / "manifest.json");
+    const std::string p2 = read_all(out / "points" / "p0002" / "manifest.json");
     ASSERT_NE(p0.find("finished"), std::string::npos);
     ASSERT_NE(p2.find("finished"), std::string::npos);
     ASSERT_EQ(sh(exe + " sweep " + (dir / "plan.toml").string() + " --out " + out.string() + " > " +
-                 (dir / "log2").string() + " 2>&1"), 0) << slurp(dir / "log2");
-    EXPECT_NE(slurp(dir / "log2").find("(2 already done), 1 to run"), std::string::npos) << slurp(dir / "log2");
-    EXPECT_EQ(slurp(out / "points" / "p0000" / "manifest.json"), p0) << "finished point rerun";
-    EXPECT_EQ(slurp(out / "points" / "p0002" / "manifest.json"), p2) << "finished point rerun";
+                 (dir / "log2").string() + " 2>&1"), 0) << read_all(dir / "log2");
+    EXPECT_NE(read_all(dir / "log2").find("(2 already done), 1 to run"), std::string::npos) << read_all(dir / "log2");
+    EXPECT_EQ(read_all(out / "points" / "p0000" / "manifest.json"), p0) << "finished point rerun";
+    EXPECT_EQ(read_all(out / "points" / "p0002" / "manifest.json"), p2) << "finished point rerun";
     const auto rows = table(out / "sweep.csv");
     ASSERT_EQ(rows.size(), 3u);
     for (const auto& r : rows) EXPECT_EQ(r.at("status"), "finished");
     // The resumed point continued from its checkpoint rather than starting again.
-    EXPECT_NE(slurp(out / "points" / "p0001" / "manifest.json").find("wall_time_s"), std::string::npos);
+    EXPECT_NE(read_all(out / "points" / "p0001" / "manifest.json").find("wall_time_s"), std::string::npos);
 }
 
 #ifdef MPIEXEC
@@ -127,7 +123,7 @@ TEST(Sweep, TwoMpiRanksMatchOneRank) {
     ASSERT_EQ(sh(exe + " sweep " + tiny + " --out " + (dir / "one").string() + " > /dev/null 2>&1"), 0);
     const std::string mpirun = std::string(MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 ";
     ASSERT_EQ(sh(mpirun + exe + " sweep " + tiny + " --out " + (dir / "two").string() + " > " +
-                 (dir / "log").string() + " 2>&1"), 0) << slurp(dir / "log");
+                 (dir / "log").string() + " 2>&1"), 0) << read_all(dir / "log");
     auto one = table(dir / "one" / "sweep.csv"), two = table(dir / "two" / "sweep.csv");
     ASSERT_EQ(one.size(), two.size());
     for (std::size_t k = 0; k < one.size(); ++k) {

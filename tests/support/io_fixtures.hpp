@@ -8,7 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <random>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include <vector>
@@ -16,22 +17,21 @@
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/state.hpp"
 #include "graindrag/engine/system_builder.hpp"
+#include "scratch_dir.hpp"
+#include "text.hpp"
 
 namespace graindrag::support {
 
-/// A fresh directory under the system temp directory (named after the test), removed with
-/// the fixture.
+/// A fresh directory for each test (a ScratchDir named after the test: removed when the test
+/// passed, kept when it failed).
 class TempDirTest : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = std::filesystem::temp_directory_path() /
-               (std::string("graindrag_") + info->test_suite_name() + "_" + info->name() + "_" +
-                std::to_string(std::random_device{}()));
-        std::filesystem::remove_all(dir_);
-        std::filesystem::create_directories(dir_);
+        scratch_.emplace(std::string(info->test_suite_name()) + "_" + info->name());
+        dir_ = scratch_->path();
     }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
+    void TearDown() override { scratch_.reset(); }
     [[nodiscard]] std::string file(const std::string& name) const { return (dir_ / name).string(); }
     std::string write_text(const std::string& name, const std::string& text) const {
         const auto p = file(name);
@@ -39,6 +39,9 @@ protected:
         return p;
     }
     std::filesystem::path dir_;
+
+private:
+    std::optional<ScratchDir> scratch_;
 };
 
 /// 2 small and 2 large mobile grains (awkward decimals, non-zero v and ω, one image flag),

@@ -98,9 +98,10 @@ void write_snapshot(const RunDirectory& dir, const RunConfig& cfg, const engine:
     }
 }
 
-/// The contact network of the simulation's state, beside the snapshot `name` (output.contacts).
-void write_contact_network(const RunDirectory& dir, const RunConfig& cfg, const engine::Simulation& sim,
-                           const std::string& name) {
+/// The frame of the current step: its snapshot and, with output.contacts, its contact network.
+void write_frame(const RunDirectory& dir, const RunConfig& cfg, const engine::Simulation& sim) {
+    const std::string name = fmt::format("frame_{:09}", sim.state().step);
+    write_snapshot(dir, cfg, sim.state(), name);
     if (!cfg.output.write_contacts_vtk && !cfg.output.write_contacts_csv) return;
     const auto contacts = engine::contact_records(sim.params(), sim.state(), sim.neighbor_list());
     if (cfg.output.write_contacts_vtk)
@@ -236,8 +237,7 @@ int run_command(const RunOptions& opt) {
     io::TimeseriesWriter series(dir.timeseries().string(), resuming, cfg.output.bed_stress);
     if (!resuming) {
         series.write(sim);
-        write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
-        write_contact_network(dir, cfg, sim, fmt::format("frame_{:09}", sim.state().step));
+        write_frame(dir, cfg, sim);
         if (fields && fields->due(sim.state().step)) fields->sample(sim);  // a resume sampled it before
     }
     rec.x_start = sim.state().intruder.position.x;
@@ -280,10 +280,7 @@ int run_command(const RunOptions& opt) {
                 sim.check_finite();
                 series.write(sim);
             }
-            if (out.snapshot_every > 0 && s % out.snapshot_every == 0) {
-                write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", s));
-                write_contact_network(dir, cfg, sim, fmt::format("frame_{:09}", s));
-            }
+            if (out.snapshot_every > 0 && s % out.snapshot_every == 0) write_frame(dir, cfg, sim);
             if (s % out.checkpoint_every == 0) {
                 sim.check_finite();
                 series.flush();  // on disk at least as far as the checkpoint (a resume truncates to it)
@@ -305,10 +302,7 @@ int run_command(const RunOptions& opt) {
     series.flush();
     write_checkpoint();
     if (fields) fields->write(dir.root, cfg);
-    if (out.snapshot_every == 0 || sim.state().step % out.snapshot_every != 0) {
-        write_snapshot(dir, cfg, sim.state(), fmt::format("frame_{:09}", sim.state().step));
-        write_contact_network(dir, cfg, sim, fmt::format("frame_{:09}", sim.state().step));
-    }
+    if (out.snapshot_every == 0 || sim.state().step % out.snapshot_every != 0) write_frame(dir, cfg, sim);
     io::write_lammps_data(dir.final_data().string(), sim.state());
     finish_manifest(rec, dir, sim, sim.state().step - first, loop, wall(), "finished");
     write_summary(dir, sim, rec, opt.quiet);

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "../../support/cluster.hpp"
-#include "../../support/scratch_dir.hpp"
+#include "../../support/io_fixtures.hpp"
 #include "graindrag/engine/contact_records.hpp"
 #include "graindrag/engine/neighbor_list.hpp"
 
@@ -21,24 +21,17 @@ using namespace graindrag;
 using namespace graindrag::engine;
 
 namespace {
-std::vector<std::string> lines_of(const std::string& path) {
-    std::ifstream in(path);
-    std::vector<std::string> out;
-    for (std::string l; std::getline(in, l);) out.push_back(l);
-    return out;
-}
-std::vector<double> numbers(const std::string& csv_row) {
-    std::vector<double> v;
-    std::stringstream row(csv_row);
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
-    return v;
-}
+using support::csv_numbers;
+using support::lines_of;
+using support::read_all;
+
+class ContactNetwork : public support::TempDirTest {};
+
 }  // namespace
 
 // Two grains at rest pressed together along x (δ = 0.01): one line from r_i to r_j, F·n = k_n δ,
 // no tangential force, kind 0; the same as a CSV row with the dumps' ids.
-TEST(ContactNetwork, TwoGrainsGiveOneLineWithTheNormalForce) {
-    const support::ScratchDir scratch("contact_network_two");
+TEST_F(ContactNetwork, TwoGrainsGiveOneLineWithTheNormalForce) {
     State s = support::empty_state(50.0);
     s.disks.add({0.0, 0.0}, 1.0, false);
     s.disks.add({-1.19, 0.0}, 1.4, false);  // r_i + r_j − δ = 1.2 − 0.01
@@ -46,10 +39,10 @@ TEST(ContactNetwork, TwoGrainsGiveOneLineWithTheNormalForce) {
     list.build(s.box, s.disks, s.intruder, 0.3);
     const auto contacts = contact_records(support::paper_params(), s, list);
     ASSERT_EQ(contacts.size(), 1u);
-    const std::string vtk = (scratch.path() / "c.vtk").string(), csv = (scratch.path() / "c.csv").string();
+    const std::string vtk = file("c.vtk"), csv = file("c.csv");
     io::write_contacts_vtk(vtk, s, contacts);
     io::write_contacts_csv(csv, s, contacts);
-    const auto v = lines_of(vtk);
+    const auto v = lines_of(read_all(vtk));
     EXPECT_EQ(v[4], "POINTS 2 double");
     EXPECT_EQ(v[5], "0 0 0");
     EXPECT_EQ(v[6], "-1.19 0 0");
@@ -57,10 +50,10 @@ TEST(ContactNetwork, TwoGrainsGiveOneLineWithTheNormalForce) {
     EXPECT_EQ(v[8], "2 0 1");
     EXPECT_EQ(v[9], "CELL_DATA 1");
     EXPECT_NEAR(std::stod(v[12]), 0.01, 1e-15);  // force_normal = k_n δ
-    const auto c = lines_of(csv);
+    const auto c = lines_of(read_all(csv));
     ASSERT_EQ(c.size(), 2u);
     EXPECT_EQ(c[0], "id1,id2,kind,x1,y1,x2,y2,fx,fy,force_normal,force_tangential");
-    const auto row = numbers(c[1]);
+    const auto row = csv_numbers(c[1]);
     EXPECT_EQ(row[0], 1.0);
     EXPECT_EQ(row[1], 2.0);
     EXPECT_EQ(row[2], 0.0);
@@ -73,20 +66,19 @@ TEST(ContactNetwork, TwoGrainsGiveOneLineWithTheNormalForce) {
 // and one row; each row's ends are |b| apart, its (F·n, F·t) is F in the contact's frame, its
 // kind names what it joins (id2 = 0 for the intruder), and the VTK file's sections have the
 // sizes its header promises.
-TEST(ContactNetwork, EveryContactOnceWithItsFrameAndKind) {
-    const support::ScratchDir scratch("contact_network_cluster");
+TEST_F(ContactNetwork, EveryContactOnceWithItsFrameAndKind) {
     const State s = support::cluster_around_ellipse(4);
     NeighborList list;
     list.build(s.box, s.disks, s.intruder, 0.3);
     const auto contacts = contact_records(support::paper_params(), s, list);
-    const std::string vtk = (scratch.path() / "c.vtk").string(), csv = (scratch.path() / "c.csv").string();
+    const std::string vtk = file("c.vtk"), csv = file("c.csv");
     io::write_contacts_vtk(vtk, s, contacts);
     io::write_contacts_csv(csv, s, contacts);
-    const auto c = lines_of(csv);
+    const auto c = lines_of(read_all(csv));
     ASSERT_EQ(c.size(), contacts.size() + 1);
     int kinds[3] = {0, 0, 0};
     for (std::size_t k = 0; k < contacts.size(); ++k) {
-        const auto row = numbers(c[k + 1]);
+        const auto row = csv_numbers(c[k + 1]);
         const ContactRecord& rec = contacts[k];
         EXPECT_EQ(row[0], rec.i + 1.0);
         const Vec2 d{row[3] - row[5], row[4] - row[6]};
@@ -106,7 +98,7 @@ TEST(ContactNetwork, EveryContactOnceWithItsFrameAndKind) {
                                       [](const ContactRecord& r) { return r.j == intruder_key; }));
     EXPECT_GE(kinds[2], 3);
     EXPECT_GE(kinds[1], 1);  // the cluster's grain on its fixed grain
-    const auto v = lines_of(vtk);
+    const auto v = lines_of(read_all(vtk));
     const std::size_t n = contacts.size();
     EXPECT_EQ(v[4], "POINTS " + std::to_string(2 * n) + " double");
     EXPECT_EQ(v[5 + 2 * n], "LINES " + std::to_string(n) + " " + std::to_string(3 * n));

@@ -19,18 +19,13 @@ namespace {
 
 using support::expect_same_grains;
 using support::io_error_of;
+using support::read_all;
 using support::small_io_state;
 
 class LammpsDataTest : public support::TempDirTest {};
 
 
 
-std::string read_all(const std::string& path) {
-    std::ifstream is(path);
-    std::stringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
 
 /// The two numbers of the header line ending in `keywords` ("xlo xhi", ...).
 std::pair<double, double> bounds_line(const std::string& text, const std::string& keywords) {

@@ -17,23 +17,11 @@
 namespace graindrag::io {
 namespace {
 
+using support::lines_of;
+using support::read_all;
 using support::small_io_state;
 
 class SnapshotWriterTest : public support::TempDirTest {};
-
-std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream is(text);
-    for (std::string l; std::getline(is, l);) out.push_back(l);
-    return out;
-}
-
-std::string read_all(const std::string& path) {
-    std::ifstream is(path);
-    std::stringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
 
 TEST(SnapshotWriter, DumpFrameHasTheLammpsItemsAndParses) {
     const auto s = small_io_state(false);

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "../../support/scratch_dir.hpp"
+#include "../../support/io_fixtures.hpp"
 #include "graindrag/core/error.hpp"
 
 using namespace graindrag;
@@ -21,9 +21,10 @@ std::string error_of(const std::string& path, bool bed_stress) {
     }
     return "";
 }
+class Timeseries : public support::TempDirTest {};
 }  // namespace
 
-TEST(Timeseries, HeaderAddsTheFourStressColumnsAtTheEnd) {
+TEST_F(Timeseries, HeaderAddsTheFourStressColumnsAtTheEnd) {
     const std::string plain = io::TimeseriesWriter::header(false);
     const std::string with = io::TimeseriesWriter::header(true);
     EXPECT_EQ(plain.rfind("step,t,x,y,theta,", 0), 0u);
@@ -33,9 +34,8 @@ TEST(Timeseries, HeaderAddsTheFourStressColumnsAtTheEnd) {
 // A resume passes on a missing or empty file (killed before its first flush) and on its own
 // header; the other header names the key and the value the run began with; a foreign first
 // line names the file.
-TEST(Timeseries, ResumeRequiresTheColumnsTheRunBeganWith) {
-    const support::ScratchDir scratch("timeseries_test");
-    const std::string path = (scratch.path() / "timeseries.csv").string();
+TEST_F(Timeseries, ResumeRequiresTheColumnsTheRunBeganWith) {
+    const std::string path = file("timeseries.csv");
     EXPECT_EQ(error_of(path, true), "");  // missing
     std::ofstream(path).flush();
     EXPECT_EQ(error_of(path, true), "");  // empty
