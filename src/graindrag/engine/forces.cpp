@@ -682,16 +682,27 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     }
     blk.next_spring_pairs.clear();
     std::size_t next_to_forget = 0;  // in blk.spring_pairs
+    std::size_t next_to_prefetch = 0;
 
     // Software prefetch of the disks ahead of the rows in work. The partners j of row i lie up
     // to a strip of the space-filling numbering ahead of i, so they are first touched by a
     // gather, which the hardware prefetchers do not anticipate; in large beds (beyond the
     // caches) every such gather waited on memory. In a bed whose disks fit in the core's L2
     // cache the prefetches only cost instructions (4% of the step at N = 10⁴): skipped there.
-    constexpr std::uint32_t lookahead = 1024;        // disks ahead of the current row
+    // The lookahead is the block's partner reach (about two strips: 1350 disks at N = 1.6·10⁵,
+    // 3350 at 10⁶); a fixed 1024 left the partners beyond it to wait on memory at 10⁶.
     constexpr std::size_t min_disks_to_prefetch = 16384;
     const auto n_disks = static_cast<std::uint32_t>(d.size());
-    std::uint32_t prefetched = d.size() >= min_disks_to_prefetch ? range.row_begin : n_disks;
+    const bool large_bed = d.size() >= min_disks_to_prefetch;
+    if (large_bed && find_spring_pairs) {
+        const auto n_mobile = static_cast<std::uint32_t>(d.n_mobile);
+        std::uint32_t reach = 0;
+        for (std::size_t p = range.pair_begin; p < range.pair_end; ++p)
+            if (pairs[p].j < n_mobile) reach = std::max(reach, pairs[p].j - pairs[p].i);
+        blk.partner_reach = reach;
+    }
+    const std::uint32_t lookahead = std::clamp<std::uint32_t>(blk.partner_reach, 1024, 8192);
+    std::uint32_t prefetched = large_bed ? range.row_begin : n_disks;
     for (std::size_t c0 = range.pair_begin; c0 < range.pair_end; c0 += chunk) {
         const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
         const std::uint32_t ahead = std::min(pairs[c1 - 1].i + lookahead, n_disks);
@@ -707,6 +718,15 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
             // next block's lines would pull them away from the thread that owns them.
             if (prefetched < range.row_end)
                 for (std::uint32_t l = 0; l < 8; l += 2) __builtin_prefetch(load + prefetched + l, 1, 3);
+        }
+        // The springs of the last evaluation's contacts in this chunk, which the contact kernel
+        // gathers: in a large bed each was a wait on memory (about 6% of the pairs touch, so
+        // the hardware prefetchers do not follow them).
+        if (!compact && large_bed) {
+            const std::uint32_t* forget = blk.spring_pairs.data();
+            const std::size_t n_forget = blk.spring_pairs.size();
+            for (; next_to_prefetch < n_forget && forget[next_to_prefetch] < c1; ++next_to_prefetch)
+                __builtin_prefetch(spring_of + forget[next_to_prefetch], 1, 3);
         }
         const double* contact_distance = list.pair_contact_distance.data();
         std::size_t m = 0;

@@ -75,6 +75,10 @@ struct alignas(64) ForceBlock {
     std::size_t n_contacts = 0;  ///< touching pairs of the block at the last evaluation
     std::size_t n_pairs = 0;     ///< its candidate pairs then
     std::uint64_t ticks = 0;     ///< team_ticks() its last evaluation took (TeamBalance)
+    /// max (j − i) over the block's pairs of two mobile disks, found after each rebuild: how
+    /// far ahead of its rows the block's partners lie in the numbering (the software
+    /// prefetch's lookahead).
+    std::uint32_t partner_reach = 0;
 };
 
 /// Scratch reused across steps (no allocation per step once sized).
