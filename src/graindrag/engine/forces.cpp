@@ -694,6 +694,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     constexpr std::size_t min_disks_to_prefetch = 16384;
     const auto n_disks = static_cast<std::uint32_t>(d.size());
     const bool large_bed = d.size() >= min_disks_to_prefetch;
+    const bool prefetch_springs = d.size() >= 4 * min_disks_to_prefetch;
     if (large_bed && find_spring_pairs) {
         const auto n_mobile = static_cast<std::uint32_t>(d.n_mobile);
         std::uint32_t reach = 0;
@@ -720,9 +721,10 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
                 for (std::uint32_t l = 0; l < 8; l += 2) __builtin_prefetch(load + prefetched + l, 1, 3);
         }
         // The springs of the last evaluation's contacts in this chunk, which the contact kernel
-        // gathers: in a large bed each was a wait on memory (about 6% of the pairs touch, so
-        // the hardware prefetchers do not follow them).
-        if (!compact && large_bed) {
+        // gathers: in a bed beyond the last-level cache each was a wait on memory (about 6% of
+        // the pairs touch, so the hardware prefetchers do not follow them). At N = 4·10⁴ (in
+        // the cache) the prefetches gained nothing: skipped there.
+        if (!compact && prefetch_springs) {
             const std::uint32_t* forget = blk.spring_pairs.data();
             const std::size_t n_forget = blk.spring_pairs.size();
             for (; next_to_prefetch < n_forget && forget[next_to_prefetch] < c1; ++next_to_prefetch)
