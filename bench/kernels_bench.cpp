@@ -62,13 +62,17 @@ static void BM_KickDrift(benchmark::State& b) {
 }
 BENCHMARK(BM_KickDrift);
 
+// Both half kicks of the time loop (closing, opening) and the drift. Argument: 1 with basal
+// friction, 0 without. μ_b g is small enough (10⁻⁹) that no grain of
+// this bed (speeds ~10⁻²) stops within the run, so every kick takes the sliding path.
 static void BM_KickDriftFused(benchmark::State& b) {
     State s = paper_bed();
     const auto reference = s.disks.position;
-    for (auto _ : b) benchmark::DoNotOptimize(kick_drift_disks(s.box, s.disks, 0.02, 2e-5, 1e-9, reference));
+    const double mu_b_g = b.range(0) != 0 ? 1e-9 : 0.0;
+    for (auto _ : b) benchmark::DoNotOptimize(kick_drift_disks(s.box, s.disks, 0.02, mu_b_g, 1e-9, reference, true));
     b.SetItemsProcessed(b.iterations() * static_cast<std::int64_t>(s.disks.n_mobile));
 }
-BENCHMARK(BM_KickDriftFused);
+BENCHMARK(BM_KickDriftFused)->Arg(0)->Arg(1);
 
 static void BM_DiskEllipseContact(benchmark::State& b) {
     Rng rng(1);

@@ -135,6 +135,19 @@ inline void xy_differences8(const double* xy, IndexA a, IndexB b, __m512d& dx, _
     dy = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), hi);
 }
 
+/// base[index(k)] for k = 0…7 from eight scalar loads (pairs of them into a 128-bit lane, then
+/// two inserts): the same values as an AVX-512 gather, which costs more on this CPU (the
+/// contact kernel's four gathers of r and ω were a quarter of its samples, session 12).
+template <class Index>
+inline __m512d load8(const double* base, Index index) {
+    const auto two = [&](std::size_t k) {
+        return _mm_loadh_pd(_mm_load_sd(base + index(k)), base + index(k + 1));
+    };
+    const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(0)), two(2), 1);
+    const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(4)), two(6), 1);
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
+}
+
 /// r_ij = r_i − r_j for eight pairs (xy_differences8), to the minimum image by masked adds,
 /// and |r_ij|² = fma(x, x, y²): the arithmetic of the scalar screening, bit for bit, shared by
 /// the screening and the contact kernel so that both find the same numbers.
@@ -421,9 +434,12 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
         // reads them as the compact path does, from memory written long before, instead of
         // through the chain touching → pair → disk (three dependent loads per lane, twice).
         for (std::size_t k = 0; k < m; k += 8) {
-            const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
+            // The eight pairs (i, j) moved as 64-bit patterns by load8 (no arithmetic on them).
+            static_assert(sizeof(Pair) == sizeof(double));
+            const auto* pair_bits = reinterpret_cast<const double*>(pairs + c0);
             __m256i vi, vj;
-            split_pairs8(_mm512_i32gather_epi64(q, pairs + c0, 8), vi, vj);
+            split_pairs8(_mm512_castpd_si512(load8(pair_bits, [&](std::size_t s) { return touching[k + s]; })),
+                         vi, vj);
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // also for the scatter
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
         }
@@ -436,6 +452,9 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     const __m512d one = _mm512_set1_pd(1.0), two = _mm512_set1_pd(2.0), half = _mm512_set1_pd(0.5);
     const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
     const bool slides_back = law.k_t > 0.0;  // else a sliding spring is 0 (contact_force)
+    // x/k_t is x itself where k_t = 1 (the paper's units, k_t = k_n = 1): the division, one of
+    // the kernel's slowest instructions, is then skipped (a branch that never changes).
+    const bool unit_k_t = law.k_t == 1.0;
     const Separation8 separation(box);
     // The chunk's largest overlap and its first contact, per lane (a strict > keeps the first
     // of equal values, as the scalar running max does; overlaps ≤ 0 never count).
@@ -445,39 +464,32 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
 
     for (std::size_t k = 0; k < m; k += 8) {
         const __mmask8 live = m - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (m - k)) - 1u);
-        __m256i vi, vj;
+        const auto of_i = [&](std::size_t s) { return disk_i[k + s]; };
+        const auto of_j = [&](std::size_t s) { return disk_j[k + s]; };
         __m512d dx, dy, d2, old_spring;
         if constexpr (Compact) {
-            vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_i + k));
-            vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_j + k));
             dx = _mm512_maskz_loadu_pd(live, dx_in + k);
             dy = _mm512_maskz_loadu_pd(live, dy_in + k);
             d2 = _mm512_maskz_loadu_pd(live, dist2_in + k);
             old_spring = _mm512_maskz_loadu_pd(live, spring + k);
         } else {
-            const __m256i q = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(touching + k));
-            vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_i + k));
-            vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(disk_j + k));
-            old_spring = _mm512_mask_i32gather_pd(zero, live, q, spring_of + c0, 8);
+            // (the lanes past m read pair c0's spring, then cleared as a masked gather would)
+            old_spring = _mm512_maskz_mov_pd(
+                live, load8(spring_of + c0, [&](std::size_t s) { return touching[k + s]; }));
             // r_ij and |r_ij|² exactly as screen_pairs computed them.
-            separation(xy, [&](std::size_t s) { return disk_i[k + s]; },
-                       [&](std::size_t s) { return disk_j[k + s]; }, dx, dy, d2);
+            separation(xy, of_i, of_j, dx, dy, d2);
         }
         // Lanes past m: a harmless contact (unit distance) so that no lane divides by zero.
         dx = _mm512_mask_blend_pd(live, one, dx);
         d2 = _mm512_mask_blend_pd(live, one, d2);
         __m512d dvx, dvy;
-        xy_differences8(v, [&](std::size_t s) { return disk_i[k + s]; },
-                        [&](std::size_t s) { return disk_j[k + s]; }, dvx, dvy);
-        const __m512d r_i = _mm512_i32gather_pd(vi, radius, 8);
-        const __m512d r_j = _mm512_i32gather_pd(vj, radius, 8);
-        const __m512d omega_i = _mm512_i32gather_pd(vi, omega, 8);
-        const __m512d omega_j = _mm512_i32gather_pd(vj, omega, 8);
+        xy_differences8(v, of_i, of_j, dvx, dvy);
+        const __m512d r_i = load8(radius, of_i), r_j = load8(radius, of_j);
+        const __m512d omega_i = load8(omega, of_i), omega_j = load8(omega, of_j);
         __m512d eta_n = eta_n_base, eta_t = eta_t_base;
         if constexpr (ReducedMass) {  // η = η_base m_r/(1/2), m_r = 1/(1/m_i + 1/m_j)
-            const __m512d reduced_mass = _mm512_div_pd(
-                one, _mm512_add_pd(_mm512_i32gather_pd(vi, inv_mass, 8),
-                                   _mm512_i32gather_pd(vj, inv_mass, 8)));
+            const __m512d reduced_mass =
+                _mm512_div_pd(one, _mm512_add_pd(load8(inv_mass, of_i), load8(inv_mass, of_j)));
             const __m512d scale = _mm512_mul_pd(reduced_mass, two);
             eta_n = _mm512_mul_pd(eta_n_base, scale);
             eta_t = _mm512_mul_pd(eta_t_base, scale);
@@ -505,9 +517,9 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
             _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, trial), cap, _CMP_GT_OQ);
         const __m512d tangential =
             _mm512_mask_blend_pd(sliding, trial, _mm512_or_pd(cap, _mm512_and_pd(trial, sign)));
+        const __m512d slid_back = _mm512_xor_pd(_mm512_add_pd(tangential, damping_t), sign);
         const __m512d slid_spring =
-            slides_back ? _mm512_div_pd(_mm512_xor_pd(_mm512_add_pd(tangential, damping_t), sign), k_t)
-                        : zero;
+            unit_k_t ? slid_back : slides_back ? _mm512_div_pd(slid_back, k_t) : zero;
         _mm512_storeu_pd(spring + k, _mm512_mask_blend_pd(sliding, stretched, slid_spring));
         // F = F_n n + F_t t on i; τ_i = −a_i F_t, τ_j = −a_j F_t; stored per contact as the
         // record (F_x, F_y, τ_i, τ_j), for the scatter's one 256-bit load per contact.
