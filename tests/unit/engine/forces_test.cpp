@@ -65,12 +65,17 @@ TEST(Forces, NewtonThirdLawAndTorqueBalanceForEveryContactType) {
 // the scalar law (paper Eqs. 2–3; F on i, −F on j, τ = −a F_t at the overlap's middle), for
 // both damping models, and the record's padding stays +0: the vector scatter adds a contact to
 // each disk as one (F_x, F_y, τ, 0) record, the spills (the wall grain) through another path.
+// Each pair's new spring is the scalar law's too (0 where it does not touch), for k_t = 1 (the
+// vector kernel then skips its division by k_t) and k_t = 2/7.
 TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
-    for (const auto damping : {contact::DampingModel::constant, contact::DampingModel::reduced_mass}) {
+    for (const auto damping : {contact::DampingModel::constant, contact::DampingModel::reduced_mass})
+    for (const double k_t : {1.0, 2.0 / 7.0}) {
+        SCOPED_TRACE(::testing::Message() << "k_t = " << k_t);
         State s = support::cluster_around_ellipse(4);
         s.intruder.present = false;  // disk–disk and disk–wall contacts only
         auto params = support::paper_params();
         params.contact.damping = damping;
+        params.contact.k_t = k_t;
         NeighborList list;
         list.build(s.box, s.disks, s.intruder, 0.3);
         Rng rng(11);
@@ -82,12 +87,16 @@ TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
 
         std::vector<Load> expected(s.disks.size());
         const Disks& d = s.disks;
+        int sliding = 0;
         for (std::size_t p = 0; p < list.pairs.size(); ++p) {
             const auto [i, j] = list.pairs[p];
             const Vec2 r_ij = s.box.minimum_image(d.position[i], d.position[j]);
             const double dist = norm(r_ij);
             const double overlap = d.radius[i] + d.radius[j] - dist;
-            if (overlap <= 0.0) continue;
+            if (overlap <= 0.0) {
+                EXPECT_EQ(list.pair_spring[p], 0.0) << "pair " << p << " does not touch";
+                continue;
+            }
             const Vec2 n = (1.0 / dist) * r_ij, t = perp(n);
             const double a_i = d.radius[i] - 0.5 * overlap, a_j = d.radius[j] - 0.5 * overlap;
             const Vec2 v_ij = d.velocity[i] - d.velocity[j];
@@ -99,6 +108,8 @@ TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
                                    : 0.5;
             const auto f = contact::contact_force(contact::pair_coefficients(params.contact, m_r), kin,
                                                   springs[p], params.dt);
+            EXPECT_NEAR(list.pair_spring[p], f.spring, 1e-14) << "pair " << p;
+            sliding += f.sliding;
             const Vec2 force = f.normal * n + f.tangential * t;
             expected[i].force += force;
             expected[j].force -= force;
@@ -113,6 +124,7 @@ TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
             EXPECT_EQ(std::bit_cast<std::uint64_t>(got.unused), 0u) << "disk " << i;
         }
         EXPECT_NE(d.load.back().force, Vec2{}) << "the wall grain must be in contact";
+        EXPECT_GT(sliding, 5) << "the sliding springs (reset through k_t) must be exercised";
     }
 }
 
