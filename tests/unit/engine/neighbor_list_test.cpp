@@ -2,6 +2,7 @@
 // The Verlet list finds exactly the brute-force pairs and carries springs across rebuilds.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -92,17 +93,33 @@ TEST(NeighborList, SameListOnAnyThreadCount) {
 }
 #endif
 
+// Also with a skin of 2.5 d, whose rows are longer than the 16 that the vector placement of
+// a row takes (the insertion sort then orders them), and again the brute-force set.
 TEST(NeighborList, PairsAreInCanonicalOrder) {
     const geometry::Box box{30.0, 30.0, true};
     const Disks d = random_disks(box, 500, 3);
-    NeighborList list;
-    list.build(box, d, Intruder{}, 0.3);
-    for (std::size_t p = 1; p < list.pairs.size(); ++p) {
-        const auto a = list.pairs[p - 1], b = list.pairs[p];
-        EXPECT_TRUE(a.i < b.i || (a.i == b.i && a.j < b.j));
+    for (const double skin : {0.3, 2.5}) {
+        SCOPED_TRACE(::testing::Message() << "skin = " << skin);
+        NeighborList list;
+        list.build(box, d, Intruder{}, skin);
+        std::map<std::uint32_t, std::size_t> row_length;
+        for (std::size_t p = 1; p < list.pairs.size(); ++p) {
+            const auto a = list.pairs[p - 1], b = list.pairs[p];
+            EXPECT_TRUE(a.i < b.i || (a.i == b.i && a.j < b.j));
+        }
+        std::set<std::pair<std::uint32_t, std::uint32_t>> found;
+        for (const auto& pr : list.pairs) {
+            EXPECT_LT(pr.i, pr.j);
+            found.insert({pr.i, pr.j});
+            ++row_length[pr.i];
+        }
+        EXPECT_EQ(found, brute_force(box, d, skin));
+        EXPECT_GT(list.pairs.size(), 500u);
+        std::size_t longest = 0;
+        for (const auto& [i, n] : row_length) longest = std::max(longest, n);
+        if (skin > 1.0) EXPECT_GT(longest, 16u) << "rows longer than the vector placement's 16";
+        else EXPECT_LE(longest, 16u);
     }
-    for (const auto& pr : list.pairs) EXPECT_LT(pr.i, pr.j);
-    EXPECT_GT(list.pairs.size(), 500u);
 }
 
 // A spring belongs to its pair (LAMMPS fix neigh/history semantics): a rebuild after the
