@@ -56,6 +56,9 @@ inline double normal_force(const PairCoefficients& c, double overlap, double nor
 /// the spring is stored as one number. Steps: ξ ← ξ + v_t dt; trial f = −k_t ξ − η_t v_t;
 /// if |f| > μ max(F_n, 0) the force is capped and ξ is reset to −(f_cap + η_t v_t)/k_t, so
 /// the spring never stores energy that sliding has dissipated.
+/// `UnitStiffness` = true where the caller knows k_t = 1 (the paper's units): the reset spring's
+/// division by k_t, x/1 = x exactly, is then left out (the same result, a slow instruction less).
+template <bool UnitStiffness = false>
 inline ContactForce contact_force(const PairCoefficients& c, const ContactKinematics& k,
                                   double old_spring, double dt) {
     // Written as selects, not branches: whether a contact slides is unpredictable, and the
@@ -66,8 +69,8 @@ inline ContactForce contact_force(const PairCoefficients& c, const ContactKinema
     const double cap = c.mu * std::max(normal, 0.0);
     const bool sliding = std::abs(trial) > cap;
     const double tangential = sliding ? std::copysign(cap, trial) : trial;
-    const double slid_spring =
-        c.k_t > 0.0 ? -(tangential + c.eta_t * k.tangential_velocity) / c.k_t : 0.0;
+    const double slid_back = -(tangential + c.eta_t * k.tangential_velocity);
+    const double slid_spring = UnitStiffness ? slid_back : c.k_t > 0.0 ? slid_back / c.k_t : 0.0;
     return {normal, tangential, sliding ? slid_spring : spring, sliding};
 }
 

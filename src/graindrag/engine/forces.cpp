@@ -75,10 +75,11 @@ constexpr std::size_t law_lanes = 16;
 /// Σ r×F + τ_i + τ_j = 0 exactly. With n = r_ij/|r_ij| (pointing to i) and t = ẑ × n:
 /// v_t = v_ij·t − (a_i ω_i + a_j ω_j); τ_i = −a_i F_t, τ_j = −a_j F_t.
 /// `ReducedMass`: LAMMPS damping η = γ m_eff (contact_params.hpp); otherwise one set of
-/// coefficients for every pair and no division for the reduced mass. A plain function of
-/// restrict pointers without branches: the compiler turns it into one vector loop.
+/// coefficients for every pair and no division for the reduced mass. `UnitStiffness`: k_t = 1,
+/// no division by it (contact_force). A plain function of restrict pointers without branches:
+/// the compiler turns it into one vector loop.
 #if !defined(GRAINDRAG_AVX512_CONTACTS)
-template <bool ReducedMass>
+template <bool ReducedMass, bool UnitStiffness>
 void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
                  const std::uint32_t* __restrict disk_i, const std::uint32_t* __restrict disk_j,
                  const double* __restrict dx, const double* __restrict dy,
@@ -105,7 +106,7 @@ void contact_law(std::size_t m, const contact::ContactParams& law, double dt,
             ReducedMass ? contact::pair_coefficients(
                               law, contact::reduced_mass_from_inverse(inv_mass[i], inv_mass[j]))
                         : same_for_all;
-        const auto f = contact::contact_force(c, kin, spring[k], dt);
+        const auto f = contact::contact_force<UnitStiffness>(c, kin, spring[k], dt);
         spring[k] = f.spring;
         fx[k] = f.normal * n.x + f.tangential * t.x;
         fy[k] = f.normal * n.y + f.tangential * t.y;
@@ -176,15 +177,6 @@ private:
     bool periodic_y_;
 };
 
-/// Eight (i, j) pairs split into a vector of the i's and one of the j's by one permute.
-/// (Truncating the 64-bit pairs with _mm512_cvtepi64_epi32 instead was miscompiled by clang 14
-/// in the screening: it stored the j's of other lanes.)
-inline void split_pairs8(__m512i ij, __m256i& i, __m256i& j) {
-    const __m512i i_then_j = _mm512_permutexvar_epi32(
-        _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15), ij);
-    i = _mm512_castsi512_si256(i_then_j);
-    j = _mm512_extracti64x4_epi64(i_then_j, 1);
-}
 #endif
 
 #if !defined(GRAINDRAG_AVX512_CONTACTS)
@@ -216,7 +208,8 @@ inline double distance2(Vec2 r) {
 /// for bit, chosen per block by how many of its pairs touched at the last evaluation:
 ///  - `Compact` = true (dense contacts, e.g. the paper's bed at rest, ~45% of pairs): the
 ///    disks, r_ij, |r_ij|² and spring of each touching pair are compress-stored into the
-///    contiguous contact arrays here, eight pairs at a time, and the springs of the open
+///    contiguous contact arrays here (with AVX-512 the disks as one 64-bit (i, j) record and
+///    without |r_ij|²), eight pairs at a time, and the springs of the open
 ///    pairs are cleared (a load and a store per pair, cheaper here than disk_block's list);
 ///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): only q is compress-stored,
 ///    and gather_contacts recomputes r_ij and |r_ij|² and copies the rest for the touching pairs
@@ -226,16 +219,19 @@ inline double distance2(Vec2 r) {
 ///    disk_block clears those of the contacts that opened.
 /// With AVX-512: eight pairs per iteration without gathers, each "compress-store" a compress in
 /// registers and a full-width store (the arrays have law_lanes of slack; the memory form of
-/// vpcompress was the slowest instruction of the loop on this CPU); the scalar loop remains
-/// for the tail and for other CPUs.
+/// vpcompress was the slowest instruction of the loop on this CPU); |r_ij|² is not stored
+/// there, since the contact kernel recomputes it from r_ij with the same fma, and the pair is
+/// compressed whole (one compress instead of two and a permute; session 12). The scalar loop
+/// remains for the tail and for other CPUs.
 template <bool Compact>
 std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box,
                          const Pair* __restrict pairs, const Vec2* __restrict position,
                          const double* __restrict contact_distance, double* __restrict spring_of,
                          ContactChunk& out) {
     std::uint32_t* __restrict touching = out.touching.data();
-    std::uint32_t* __restrict disk_i = out.disk_i.data();
-    std::uint32_t* __restrict disk_j = out.disk_j.data();
+    [[maybe_unused]] std::uint32_t* __restrict disk_i = out.disk_i.data();  // portable build
+    [[maybe_unused]] std::uint32_t* __restrict disk_j = out.disk_j.data();
+    [[maybe_unused]] Pair* __restrict pair_out = out.contact_pair.data();    // AVX-512
     double* __restrict dx_out = out.contact_dx.data();
     double* __restrict dy_out = out.contact_dy.data();
     double* __restrict dist2_out = out.contact_dist2.data();
@@ -262,13 +258,11 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
                                 _mm256_maskz_compress_epi32(
                                     touch, _mm256_add_epi32(lane, _mm256_set1_epi32(static_cast<int>(q)))));
             if constexpr (Compact) {
-                __m256i i8, j8;
-                split_pairs8(_mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p)), i8, j8);
-                _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + m), _mm256_maskz_compress_epi32(touch, i8));
-                _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + m), _mm256_maskz_compress_epi32(touch, j8));
+                // The touching pairs (i, j) as 64-bit records: one compress, not one per index.
+                _mm512_storeu_si512(reinterpret_cast<void*>(pair_out + m),
+                                    _mm512_maskz_compress_epi64(touch, _mm512_loadu_si512(reinterpret_cast<const void*>(pairs + p))));
                 _mm512_storeu_pd(dx_out + m, _mm512_maskz_compress_pd(touch, dx));
                 _mm512_storeu_pd(dy_out + m, _mm512_maskz_compress_pd(touch, dy));
-                _mm512_storeu_pd(dist2_out + m, _mm512_maskz_compress_pd(touch, d2));
                 const __m512d xi = _mm512_loadu_pd(spring_of + p);
                 _mm512_storeu_pd(spring_of + p, _mm512_maskz_mov_pd(touch, xi));
                 _mm512_storeu_pd(spring + m, _mm512_maskz_compress_pd(touch, xi));
@@ -332,8 +326,12 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const bool touch = d2 < sum_r * sum_r;
         const std::size_t q = p - c0;
         if constexpr (Compact) {
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+            pair_out[m] = pr;
+#else
             disk_i[m] = pr.i;
             disk_j[m] = pr.j;
+#endif
             dx_out[m] = r_ij.x;
             dy_out[m] = r_ij.y;
             dist2_out[m] = d2;
@@ -402,18 +400,15 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
     // they are read, since a load right after a store to the same place waits for it.
     for (std::size_t l = m; l < m + 8; ++l) {
         if constexpr (Compact) {
-            work.disk_i[l] = 0;
-            work.disk_j[l] = 0;
+            work.contact_pair[l] = {0, 0};
         } else {
             work.touching[l] = 0;
         }
     }
-    std::uint32_t* __restrict disk_i = work.disk_i.data();
-    std::uint32_t* __restrict disk_j = work.disk_j.data();
+    Pair* __restrict contact_pair = work.contact_pair.data();
     const std::uint32_t* __restrict touching = work.touching.data();
     const double* __restrict dx_in = work.contact_dx.data();
     const double* __restrict dy_in = work.contact_dy.data();
-    const double* __restrict dist2_in = work.contact_dist2.data();
     double* __restrict spring = work.spring.data();
     double* __restrict contact_load = work.contact_load.data();
     // Four vectors of eight contacts (F_x, F_y, τ_i, τ_j) into eight records: (F_x, F_y) and
@@ -437,11 +432,8 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
             // The eight pairs (i, j) moved as 64-bit patterns by load8 (no arithmetic on them).
             static_assert(sizeof(Pair) == sizeof(double));
             const auto* pair_bits = reinterpret_cast<const double*>(pairs + c0);
-            __m256i vi, vj;
-            split_pairs8(_mm512_castpd_si512(load8(pair_bits, [&](std::size_t s) { return touching[k + s]; })),
-                         vi, vj);
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_i + k), vi);  // also for the scatter
-            _mm256_storeu_si256(reinterpret_cast<__m256i*>(disk_j + k), vj);
+            _mm512_storeu_pd(reinterpret_cast<double*>(contact_pair + k),  // also for the scatter
+                             load8(pair_bits, [&](std::size_t s) { return touching[k + s]; }));
         }
     }
     const PairCoefficients same_for_all = contact::pair_coefficients(law, 0.5);
@@ -464,13 +456,13 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
 
     for (std::size_t k = 0; k < m; k += 8) {
         const __mmask8 live = m - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (m - k)) - 1u);
-        const auto of_i = [&](std::size_t s) { return disk_i[k + s]; };
-        const auto of_j = [&](std::size_t s) { return disk_j[k + s]; };
+        const auto of_i = [&](std::size_t s) { return contact_pair[k + s].i; };
+        const auto of_j = [&](std::size_t s) { return contact_pair[k + s].j; };
         __m512d dx, dy, d2, old_spring;
         if constexpr (Compact) {
             dx = _mm512_maskz_loadu_pd(live, dx_in + k);
             dy = _mm512_maskz_loadu_pd(live, dy_in + k);
-            d2 = _mm512_maskz_loadu_pd(live, dist2_in + k);
+            d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));  // as Separation8: no need to store it
             old_spring = _mm512_maskz_loadu_pd(live, spring + k);
         } else {
             // (the lanes past m read pair c0's spring, then cleared as a masked gather would)
@@ -586,14 +578,15 @@ std::size_t pad_contacts(std::size_t m, ContactChunk& work) {
 void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict chunk_springs,
                       Load* __restrict load, ContactChunk& work, ForceBlock& blk) {
     const std::uint32_t* __restrict touching = work.touching.data();
-    const std::uint32_t* __restrict disk_i = work.disk_i.data();
-    const std::uint32_t* __restrict disk_j = work.disk_j.data();
     const double* __restrict spring = work.spring.data();
 #if defined(GRAINDRAG_AVX512_CONTACTS)
+    const Pair* __restrict contact_pair = work.contact_pair.data();
     const double* __restrict contact_load = work.contact_load.data();  // (F_x, F_y, τ_i, τ_j)
     const __m256d negate_force = _mm256_setr_pd(-0.0, -0.0, 0.0, 0.0);
     const __m256d first_three = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, -1, -1, 0));
 #else
+    const std::uint32_t* __restrict disk_i = work.disk_i.data();
+    const std::uint32_t* __restrict disk_j = work.disk_j.data();
     const double* __restrict fx = work.fx.data();
     const double* __restrict fy = work.fy.data();
     const double* __restrict torque_i = work.torque_i.data();
@@ -607,7 +600,11 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
     double max_overlap = blk.max_overlap;
     std::int64_t max_overlap_disk = blk.max_overlap_disk;
     for (std::size_t k = 0; k < m; ++k) {
+#if defined(GRAINDRAG_AVX512_CONTACTS)
+        const std::uint32_t i = contact_pair[k].i, j = contact_pair[k].j;
+#else
         const std::uint32_t i = disk_i[k], j = disk_j[k];
+#endif
         chunk_springs[touching[k]] = spring[k];
 #if defined(GRAINDRAG_AVX512_CONTACTS)
         // (F_x, F_y, τ_i, 0) and (−F_x, −F_y, τ_j, 0): x − F is x + (−F), bit for bit. The
@@ -648,7 +645,7 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 #if defined(GRAINDRAG_AVX512_CONTACTS)
     if (work.max_overlap > max_overlap) {  // contact_kernel's chunk maximum, the same choice
         max_overlap = work.max_overlap;
-        max_overlap_disk = disk_i[work.max_overlap_contact];
+        max_overlap_disk = contact_pair[work.max_overlap_contact].i;
     }
 #endif
     blk.spilled.insert(blk.spilled.end(), spill, spill + n_spilled);
@@ -762,12 +759,12 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         const std::size_t padded = pad_contacts(m, work);
         relative_velocities(padded, work.disk_i.data(), work.disk_j.data(), d.velocity.data(),
                             work.dvx.data(), work.dvy.data());
-        contact_law<ReducedMass>(padded, law, dt, work.disk_i.data(), work.disk_j.data(),
-                                 work.contact_dx.data(), work.contact_dy.data(),
-                                 work.contact_dist2.data(), work.spring.data(), work.dvx.data(),
-                                 work.dvy.data(), d.angular_velocity.data(), radius, d.inv_mass.data(),
-                                 work.fx.data(), work.fy.data(), work.torque_i.data(),
-                                 work.torque_j.data(), work.overlap.data());
+        const auto law_of_chunk = law.k_t == 1.0 ? contact_law<ReducedMass, true> : contact_law<ReducedMass, false>;
+        law_of_chunk(padded, law, dt, work.disk_i.data(), work.disk_j.data(), work.contact_dx.data(),
+                     work.contact_dy.data(), work.contact_dist2.data(), work.spring.data(),
+                     work.dvx.data(), work.dvy.data(), d.angular_velocity.data(), radius,
+                     d.inv_mass.data(), work.fx.data(), work.fy.data(), work.torque_i.data(),
+                     work.torque_j.data(), work.overlap.data());
 #endif
         if (!compact) {
             // Forget the springs of the last evaluation's contacts in this chunk (the scatter
@@ -826,18 +823,20 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 }  // namespace
 
 void ContactChunk::size_for(std::size_t n) {
-    for (auto* v : {&touching, &disk_i, &disk_j}) v->resize(n);
+    touching.resize(n);
     chunk_spills.resize(n);
     for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring}) v->resize(n);
 #if defined(GRAINDRAG_AVX512_CONTACTS)
+    contact_pair.resize(n);
     contact_load.resize(4 * n);
 #else
+    for (auto* v : {&disk_i, &disk_j}) v->resize(n);
     for (auto* v : {&dvx, &dvy, &fx, &fy, &torque_i, &torque_j, &overlap}) v->resize(n);  // contact_kernel needs none
 #endif
 }
 
 std::size_t ContactChunk::memory_bytes() const {
-    return heap_bytes(touching) + heap_bytes(disk_i) + heap_bytes(disk_j) + heap_bytes(contact_dx) +
+    return heap_bytes(touching) + heap_bytes(disk_i) + heap_bytes(disk_j) + heap_bytes(contact_pair) + heap_bytes(contact_dx) +
            heap_bytes(contact_dy) + heap_bytes(contact_dist2) + heap_bytes(spring) + heap_bytes(dvx) +
            heap_bytes(dvy) + heap_bytes(fx) + heap_bytes(fy) + heap_bytes(contact_load) + heap_bytes(torque_i) +
            heap_bytes(torque_j) + heap_bytes(overlap) + heap_bytes(chunk_spills);

@@ -45,7 +45,8 @@ struct alignas(64) ContactChunk {
     // One entry per touching pair k of the current chunk (structure of arrays, so that the
     // contact law runs as one vector loop):
     std::vector<std::uint32_t> touching;        ///< its pair's offset in the chunk
-    std::vector<std::uint32_t> disk_i, disk_j;  ///< its disks
+    std::vector<std::uint32_t> disk_i, disk_j;  ///< its disks (portable build)
+    std::vector<Pair> contact_pair;             ///< its disks (i, j) as one record (AVX-512)
     std::vector<double> contact_dx, contact_dy, contact_dist2;  ///< r_ij, |r_ij|²     [d]
     std::vector<double> spring;                 ///< ξ before, then after this step      [d]
     std::vector<double> dvx, dvy;               ///< v_i − v_j (portable build only)     [d/τ]
