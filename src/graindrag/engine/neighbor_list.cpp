@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <tuple>
 
@@ -341,6 +342,9 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             // with AVX-512 for rows of up to 16 (an insertion sort's branches mispredicted, 13%
             // of a rebuild); an insertion sort for longer rows and other CPUs.
             const std::size_t first = local.size();
+            // Capacities in powers of two, as push_back grows them (resize alone would grow
+            // from the first row's length: 1.5× the slack at N = 10⁴, 14 bytes per grain).
+            if (first + m > local.capacity()) local.reserve(std::bit_ceil(first + m));
             local.resize(first + m);
             Pair* out = local.data() + first;
 #if defined(__AVX512F__)
