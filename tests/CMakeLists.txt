@@ -66,6 +66,16 @@ set_tests_properties(bench_throughput_smoke PROPERTIES LABELS e2e TIMEOUT 300
   PASS_REGULAR_EXPRESSION "median paired ratio paper/disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*median paired ratio steady paper/dense disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*\n10000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\) +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+"
   FAIL_REGULAR_EXPRESSION "error|unknown option")
 
+# Smoke test of the side-by-side comparison of two builds: the same binary twice must give the
+# same final states in all three workloads.
+add_test(NAME bench_compare_builds_smoke
+  COMMAND ${PROJECT_SOURCE_DIR}/bench/compare-builds $<TARGET_FILE:graindrag> $<TARGET_FILE:graindrag>
+          --repeats 1 --steps 40 --steady-steps 40 --drag-steps 100
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/compare-builds-smoke)
+set_tests_properties(bench_compare_builds_smoke PROPERTIES LABELS e2e TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "median steady +new/base [0-9.]+ \\([0-9.]+-[0-9.]+\\) +final states: identical\nmedian rest +new/base [0-9.]+ \\([0-9.]+-[0-9.]+\\) +final states: identical\nmedian gas +new/base [0-9.]+ \\([0-9.]+-[0-9.]+\\) +final states: identical"
+  FAIL_REGULAR_EXPRESSION "error|unknown option|different")
+
 # Smoke test of the LAMMPS comparison: skipped (77) where Debian's lammps is not installed, as
 # on CI; elsewhere a 1000-grain, 100-step run of both codes and the cross-check.
 add_test(NAME bench_compare_lammps_smoke
