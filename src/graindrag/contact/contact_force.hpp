@@ -57,7 +57,9 @@ inline double normal_force(const PairCoefficients& c, double overlap, double nor
 /// if |f| > μ max(F_n, 0) the force is capped and ξ is reset to −(f_cap + η_t v_t)/k_t, so
 /// the spring never stores energy that sliding has dissipated.
 /// `UnitStiffness` = true where the caller knows k_t = 1 (the paper's units): the reset spring's
-/// division by k_t, x/1 = x exactly, is then left out (the same result, a slow instruction less).
+/// division by k_t, x/1 = x exactly, is then left out, a slow instruction less. The value is
+/// the same where the compiler contracts the rest alike; with -ffp-contract=fast it may fuse
+/// differently once the division is gone (the AVX2 build's last bits, docs/performance.md).
 template <bool UnitStiffness = false>
 inline ContactForce contact_force(const PairCoefficients& c, const ContactKinematics& k,
                                   double old_spring, double dt) {

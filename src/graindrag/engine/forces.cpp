@@ -9,9 +9,11 @@
 #include <cstddef>
 #include <limits>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__FMA__)
 // Screening, contact law and scatter input in AVX-512 kernels (screen_pairs, contact_kernel);
 // the portable build runs the scalar contact law, which the compiler vectorises as it can.
+// FMA too (every AVX-512 CPU has it): the kernels' |r_ij|² = fma(x, x, y²) must round as the
+// scalar screening's distance2 does.
 #define GRAINDRAG_AVX512_CONTACTS 1
 #endif
 #if defined(__AVX512F__) || defined(__AVX2__)
@@ -137,7 +139,7 @@ inline void xy_differences8(const double* xy, IndexA a, IndexB b, __m512d& dx, _
 }
 
 /// base[index(k)] for k = 0…7 from eight scalar loads (pairs of them into a 128-bit lane, then
-/// two inserts): the same values as an AVX-512 gather, which costs more on this CPU (the
+/// three inserts): the same values as an AVX-512 gather, which costs more on this CPU (the
 /// contact kernel's four gathers of r and ω were a quarter of its samples, session 12).
 template <class Index>
 inline __m512d load8(const double* base, Index index) {
@@ -147,6 +149,19 @@ inline __m512d load8(const double* base, Index index) {
     const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(0)), two(2), 1);
     const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(4)), two(6), 1);
     return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
+}
+
+/// The same for 64-bit (i, j) records, loaded as integers (no double access to a Pair).
+template <class Index>
+inline __m512i load8(const Pair* base, Index index) {
+    static_assert(sizeof(Pair) == 8);
+    const auto two = [&](std::size_t k) {
+        const __m128i lo = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(base + index(k)));
+        return _mm_unpacklo_epi64(lo, _mm_loadl_epi64(reinterpret_cast<const __m128i*>(base + index(k + 1))));
+    };
+    const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(two(0)), two(2), 1);
+    const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(two(4)), two(6), 1);
+    return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
 }
 
 /// r_ij = r_i − r_j for eight pairs (xy_differences8), to the minimum image by masked adds,
@@ -231,14 +246,14 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
     std::uint32_t* __restrict touching = out.touching.data();
     [[maybe_unused]] std::uint32_t* __restrict disk_i = out.disk_i.data();  // portable build
     [[maybe_unused]] std::uint32_t* __restrict disk_j = out.disk_j.data();
+    [[maybe_unused]] double* __restrict dist2_out = out.contact_dist2.data();
     [[maybe_unused]] Pair* __restrict pair_out = out.contact_pair.data();    // AVX-512
     double* __restrict dx_out = out.contact_dx.data();
     double* __restrict dy_out = out.contact_dy.data();
-    double* __restrict dist2_out = out.contact_dist2.data();
     double* __restrict spring = out.spring.data();
     std::size_t m = 0;
     std::size_t p = c0;
-#if defined(__AVX512F__) && defined(__AVX512VL__)
+#if defined(GRAINDRAG_AVX512_CONTACTS)
     {
         // Eight pairs at a time: r_i − r_j from plain loads (xy_differences8), r_i + r_j from
         // the list, the minimum image by masked adds, and a compress-store of the touching
@@ -327,14 +342,14 @@ std::size_t screen_pairs(std::size_t c0, std::size_t c1, const geometry::Box box
         const std::size_t q = p - c0;
         if constexpr (Compact) {
 #if defined(GRAINDRAG_AVX512_CONTACTS)
-            pair_out[m] = pr;
+            pair_out[m] = pr;  // (contact_kernel recomputes |r_ij|²)
 #else
             disk_i[m] = pr.i;
             disk_j[m] = pr.j;
+            dist2_out[m] = d2;
 #endif
             dx_out[m] = r_ij.x;
             dy_out[m] = r_ij.y;
-            dist2_out[m] = d2;
             const double xi = spring_of[p];
             spring[m] = xi;
             // Keep or clear the spring with a bit mask: GCC compiles `touch ? xi : 0.0` into a
@@ -383,8 +398,8 @@ void gather_contacts(std::size_t m, std::size_t c0, const geometry::Box box,
 /// results (F on i, the torques, the overlap, the new spring) stored for the scatter. One
 /// kernel instead of a gather pass, a relative-velocity pass and the contact law's loop, which
 /// wrote and re-read seven per-contact arrays and kept its pointers on the stack.
-///  - `Compact` = true: screen_pairs<true> has stored the disks, r_ij, |r_ij|² and spring of
-///    each contact; read them;
+///  - `Compact` = true: screen_pairs<true> has stored the pair, r_ij and spring of each
+///    contact; read them, and recompute |r_ij|² from r_ij with the screening's fma;
 ///  - `Compact` = false: only the offsets q; a first pass gathers the pairs and stores their
 ///    disks (for the main loop and the scatter), the main loop gathers the springs and
 ///    recomputes r_ij and |r_ij|² with the screening's arithmetic (so both give the same bits).
@@ -429,11 +444,8 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
         // reads them as the compact path does, from memory written long before, instead of
         // through the chain touching → pair → disk (three dependent loads per lane, twice).
         for (std::size_t k = 0; k < m; k += 8) {
-            // The eight pairs (i, j) moved as 64-bit patterns by load8 (no arithmetic on them).
-            static_assert(sizeof(Pair) == sizeof(double));
-            const auto* pair_bits = reinterpret_cast<const double*>(pairs + c0);
-            _mm512_storeu_pd(reinterpret_cast<double*>(contact_pair + k),  // also for the scatter
-                             load8(pair_bits, [&](std::size_t s) { return touching[k + s]; }));
+            _mm512_storeu_si512(reinterpret_cast<void*>(contact_pair + k),  // also for the scatter
+                                load8(pairs + c0, [&](std::size_t s) { return touching[k + s]; }));
         }
     }
     const PairCoefficients same_for_all = contact::pair_coefficients(law, 0.5);
@@ -825,12 +837,13 @@ inline void intruder_contact(const EngineParams& prm, const geometry::Box& box, 
 void ContactChunk::size_for(std::size_t n) {
     touching.resize(n);
     chunk_spills.resize(n);
-    for (auto* v : {&contact_dx, &contact_dy, &contact_dist2, &spring}) v->resize(n);
+    for (auto* v : {&contact_dx, &contact_dy, &spring}) v->resize(n);
 #if defined(GRAINDRAG_AVX512_CONTACTS)
     contact_pair.resize(n);
     contact_load.resize(4 * n);
 #else
     for (auto* v : {&disk_i, &disk_j}) v->resize(n);
+    contact_dist2.resize(n);
     for (auto* v : {&dvx, &dvy, &fx, &fy, &torque_i, &torque_j, &overlap}) v->resize(n);  // contact_kernel needs none
 #endif
 }

@@ -66,11 +66,13 @@ TEST(Forces, NewtonThirdLawAndTorqueBalanceForEveryContactType) {
 // both damping models, and the record's padding stays +0: the vector scatter adds a contact to
 // each disk as one (F_x, F_y, τ, 0) record, the spills (the wall grain) through another path.
 // Each pair's new spring is the scalar law's too (0 where it does not touch), for k_t = 1 (the
-// vector kernel then skips its division by k_t) and k_t = 2/7.
+// vector kernel then skips its division by k_t) and k_t = 2/7, through the sparse and the
+// dense screening (the block's previous share of contacts faked, as below).
 TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
     for (const auto damping : {contact::DampingModel::constant, contact::DampingModel::reduced_mass})
-    for (const double k_t : {1.0, 2.0 / 7.0}) {
-        SCOPED_TRACE(::testing::Message() << "k_t = " << k_t);
+    for (const double k_t : {1.0, 2.0 / 7.0})
+    for (const bool compact : {false, true}) {
+        SCOPED_TRACE(::testing::Message() << "k_t = " << k_t << ", dense screening " << compact);
         State s = support::cluster_around_ellipse(4);
         s.intruder.present = false;  // disk–disk and disk–wall contacts only
         auto params = support::paper_params();
@@ -82,8 +84,15 @@ TEST(Forces, EachDisksLoadIsTheSumOfItsContactsAlone) {
         for (auto& xi : list.pair_spring) xi = rng.uniform(-0.02, 0.02);  // some stick, some slide
         const std::vector<double> springs = list.pair_spring;
         ForceScratch scratch;
+        scratch.blocks.resize(force_block_count(s.disks.n_mobile));
+        for (ForceBlock& b : scratch.blocks) {
+            b.n_pairs = 10;
+            b.n_contacts = compact ? 10 : 0;
+        }
         const auto stats = compute_forces(params, s.box, s.disks, s.intruder, list, scratch);
         ASSERT_GT(stats.n_contacts, 50u);
+        for (const ForceBlock& b : scratch.blocks)  // false after a dense screening
+            ASSERT_EQ(b.spring_pairs_valid, !compact) << "the screening path asked for ran";
 
         std::vector<Load> expected(s.disks.size());
         const Disks& d = s.disks;

@@ -62,6 +62,23 @@ TEST(NeighborList, MatchesBruteForceSearch) {
     }
 }
 
+// The smallest cell grids the cell search takes (3 cells across, here in x and in both
+// directions): the stencil's three cells of a row then wrap around the periodic seam onto
+// every column, and each must still be scanned once (a disk listed twice would also give two
+// equal ranks to the vector placement of its row).
+TEST(NeighborList, SmallestPeriodicGridsMatchBruteForce) {
+    for (const geometry::Box box : {geometry::Box{5.4, 5.4, true}, geometry::Box{5.4, 11.7, true}}) {
+        const Disks d = random_disks(box, 18, 21);
+        NeighborList list;
+        list.build(box, d, Intruder{}, 0.3);
+        std::set<std::pair<std::uint32_t, std::uint32_t>> found;
+        for (const auto& p : list.pairs) found.insert({p.i, p.j});
+        EXPECT_EQ(found.size(), list.pairs.size()) << "duplicate pairs";
+        EXPECT_EQ(found, brute_force(box, d, 0.3)) << "box " << box.length_x << " x " << box.length_y;
+        EXPECT_GT(list.pairs.size(), 10u);
+    }
+}
+
 #ifdef _OPENMP
 // Above min_disks_for_threads the binning and the rows are built by a team: the list must be
 // the same, pair for pair and in the same order, on any thread count, and still the brute-force
