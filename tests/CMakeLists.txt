@@ -60,7 +60,7 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 # pass pattern is the last row of its table, so a run that stops early fails.
 add_test(NAME bench_throughput_smoke
   COMMAND ${CMAKE_COMMAND} -E env GRAINDRAG=$<TARGET_FILE:graindrag>
-          ${PROJECT_SOURCE_DIR}/bench/throughput --steps 40 --size-steps 40 --settle 40 --steady-steps 40 --repeats 1 --sizes 1
+          ${PROJECT_SOURCE_DIR}/bench/throughput --steps 40 --size-steps 40 --settle 40 --steady-steps 40 --pairs 1 --repeats 1 --sizes 1
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
 set_tests_properties(bench_throughput_smoke PROPERTIES LABELS e2e TIMEOUT 300
   PASS_REGULAR_EXPRESSION "median paired ratio paper/disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*median paired ratio steady paper/dense disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*\n10000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\) +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+"
