@@ -63,8 +63,8 @@ static void BM_KickDrift(benchmark::State& b) {
 BENCHMARK(BM_KickDrift);
 
 // Both half kicks of the time loop (closing, opening) and the drift. Argument: 1 with basal
-// friction, 0 without. μ_b g is small enough (10⁻⁹) that no grain of
-// this bed (speeds ~10⁻²) stops within the run, so every kick takes the sliding path.
+// friction, 0 without. μ_b g = 10⁻⁹ is small enough that no grain of this bed (speeds ~10⁻²)
+// stops within the run, so every kick takes the sliding path.
 static void BM_KickDriftFused(benchmark::State& b) {
     State s = paper_bed();
     const auto reference = s.disks.position;

@@ -223,8 +223,7 @@ inline double distance2(Vec2 r) {
 /// for bit, chosen per block by how many of its pairs touched at the last evaluation:
 ///  - `Compact` = true (dense contacts, e.g. the paper's bed at rest, ~45% of pairs): the
 ///    disks, r_ij, |r_ij|² and spring of each touching pair are compress-stored into the
-///    contiguous contact arrays here (with AVX-512 the disks as one 64-bit (i, j) record and
-///    without |r_ij|²), eight pairs at a time, and the springs of the open
+///    contiguous contact arrays here, eight pairs at a time, and the springs of the open
 ///    pairs are cleared (a load and a store per pair, cheaper here than disk_block's list);
 ///  - `Compact` = false (sparse contacts, e.g. a cooling gas, ~7%): only q is compress-stored,
 ///    and gather_contacts recomputes r_ij and |r_ij|² and copies the rest for the touching pairs

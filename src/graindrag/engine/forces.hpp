@@ -47,7 +47,8 @@ struct alignas(64) ContactChunk {
     std::vector<std::uint32_t> touching;        ///< its pair's offset in the chunk
     std::vector<std::uint32_t> disk_i, disk_j;  ///< its disks (portable build)
     std::vector<Pair> contact_pair;             ///< its disks (i, j) as one record (AVX-512)
-    std::vector<double> contact_dx, contact_dy, contact_dist2;  ///< r_ij, |r_ij|²     [d]
+    std::vector<double> contact_dx, contact_dy;  ///< r_ij                              [d]
+    std::vector<double> contact_dist2;           ///< |r_ij|² (portable build)         [d²]
     std::vector<double> spring;                 ///< ξ before, then after this step      [d]
     std::vector<double> dvx, dvy;               ///< v_i − v_j (portable build only)     [d/τ]
     std::vector<double> fx, fy;                 ///< force on i (portable build)      [k_n d]
