@@ -24,6 +24,8 @@ add_library(graindrag_engine STATIC
   graindrag/engine/system_builder.cpp
   graindrag/engine/team_balance.cpp
   graindrag/engine/simulation.cpp
+  graindrag/engine/simulation_wavefront.cpp
+  graindrag/engine/window_snapshot.cpp
   graindrag/engine/contact_records.cpp)
 add_library(graindrag::engine ALIAS graindrag_engine)
 # The kicks must round the same in kick_disks and in the fused kick-drift (Simulation::run(n) ==

@@ -36,6 +36,7 @@ add_executable(graindrag_validation_tests
   validation/friction_test.cpp
   validation/basal_test.cpp
   validation/restart_test.cpp
+  validation/wavefront_test.cpp
   validation/symmetry_test.cpp)
 target_link_libraries(graindrag_validation_tests PRIVATE graindrag::io GTest::gtest_main)
 gtest_discover_tests(graindrag_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "graindrag/core/error.hpp"
+#include "graindrag/engine/simulation.hpp"
 
 namespace graindrag::app {
 
@@ -260,6 +261,10 @@ void fill_run(const Getter& g, RunConfig& c) {
     if (c.fields.half_width_x / c.fields.spacing > 4000 || c.fields.half_width_y / c.fields.spacing > 4000)
         bad("fields.spacing", fmt::format("{}", c.fields.spacing), "gives more than 8001 nodes per axis; use a coarser grid");
     c.threads = static_cast<int>(count(g, "run", "threads", 0));
+    c.wavefront_steps = static_cast<std::size_t>(count(g, "run", "wavefront_steps", 0));
+    if (c.wavefront_steps > engine::Simulation::wavefront_max_depth)
+        bad("run.wavefront_steps", fmt::format("{}", c.wavefront_steps),
+            fmt::format("must be in [0, {}] (0 = auto, 1 = off)", engine::Simulation::wavefront_max_depth));
     c.engine.max_overlap = g.num("run", "max_overlap");
     if (!(c.engine.max_overlap > 0.0 && c.engine.max_overlap < 1.0))
         bad("run.max_overlap", fmt::format("{}", c.engine.max_overlap), "must be in (0, 1)");

@@ -52,6 +52,7 @@ struct RunConfig {
     std::string init_format;  ///< "lammps" or "csv" (resolved from "auto")
     bool init_renumber = true;  ///< loaded mobile grains in space-filling order
     int threads = 0;
+    std::size_t wavefront_steps = 0;  ///< run.wavefront_steps (Simulation::set_wavefront_depth)
     std::string resolved_toml;  ///< every key with its final value, for the run directory
 };
 

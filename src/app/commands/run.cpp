@@ -133,6 +133,9 @@ void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simu
     rec.manifest["memory_bytes_per_grain"] = static_cast<double>(sim.memory_bytes()) / n_disks;
     rec.manifest["contacts_per_grain"] =
         static_cast<double>(sim.last_force_stats().n_contacts) / n_disks;
+    // Steps run in wavefront windows (of this invocation; the rest one at a time) and windows undone.
+    rec.manifest["wavefront_windows"] = sim.wavefront_windows();
+    rec.manifest["wavefront_rollbacks"] = sim.wavefront_rollbacks();
     write_json(dir.manifest(), rec.manifest);
 }
 
@@ -194,6 +197,7 @@ int run_command(const RunOptions& opt) {
         state = initial_state(cfg, input_id);
     }
     engine::Simulation sim(cfg.engine, std::move(state));
+    sim.set_wavefront_depth(cfg.wavefront_steps);
     if (sim.state().step > cfg.steps)
         throw ConfigError(fmt::format("time.steps = {}: the checkpoint is already at step {}", cfg.steps, sim.state().step));
     std::optional<FieldSampler> fields;  // coarse-grained fields, [fields] enabled

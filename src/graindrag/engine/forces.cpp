@@ -884,9 +884,7 @@ void prepare_forces(const Disks& disks, const NeighborList& list, ForceScratch& 
             "neighbour list out of step: {} pairs, {} springs, {} contact distances",
             list.pairs.size(), list.pair_spring.size(), list.pair_contact_distance.size()));
     const std::size_t n_blocks = force_block_count(disks.n_mobile);
-    scratch.find_spring_pairs = scratch.springs_list != &list ||
-                                scratch.springs_generation != list.spring_generation ||
-                                scratch.blocks.size() != n_blocks;
+    scratch.find_spring_pairs = forces_need_spring_search(disks, list, scratch);
     const bool new_ranges = scratch.find_spring_pairs || scratch.ranges.size() != n_blocks ||
                             scratch.ranges.back().pair_end != list.pairs.size();
     scratch.springs_list = &list;
@@ -931,6 +929,27 @@ void intruder_contacts(const EngineParams& params, const geometry::Box& box, con
 }
 
 }  // namespace
+
+bool forces_need_spring_search(const Disks& disks, const NeighborList& list, const ForceScratch& scratch) {
+    return scratch.springs_list != &list || scratch.springs_generation != list.spring_generation ||
+           scratch.blocks.size() != force_block_count(disks.n_mobile);
+}
+
+void disk_forces_of_block(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                          NeighborList& list, ForceScratch& scratch, std::size_t block) {
+    ContactChunk& work = scratch.chunk_work[static_cast<std::size_t>(thread_index())];
+    if (params.contact.damping == contact::DampingModel::reduced_mass)
+        disk_block<true>(params.contact, params.dt, box, disks, list, scratch.ranges[block],
+                         scratch.find_spring_pairs, scratch.blocks[block], work);
+    else
+        disk_block<false>(params.contact, params.dt, box, disks, list, scratch.ranges[block],
+                          scratch.find_spring_pairs, scratch.blocks[block], work);
+}
+
+void intruder_forces(const EngineParams& params, const geometry::Box& box, const Disks& disks,
+                     Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
+    intruder_contacts(params, box, disks, intruder, list, scratch);
+}
 
 void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, Disks& disks,
                          Intruder& intruder, NeighborList& list, ForceScratch& scratch) {
@@ -1038,6 +1057,13 @@ void finish_forces_of_rows(Disks& disks, const Intruder& intruder, const Neighbo
         l.force += scratch.intruder_force[k];
         l.torque += scratch.intruder_torque[k];
     }
+}
+
+void add_block_spills(Disks& disks, const ForceScratch& scratch, std::size_t first_block,
+                      std::size_t last_block, std::uint32_t first, std::uint32_t last) {
+    for (std::size_t b = first_block; b < last_block; ++b)
+        for (const SpilledForce& s : scratch.blocks[b].spilled)
+            if (s.disk >= first && s.disk < last) add_spill(disks.load[s.disk], s);
 }
 
 double contact_potential_energy(const EngineParams& params, const geometry::Box& box,

@@ -150,6 +150,23 @@ void disk_forces_of_team(const EngineParams& params, const geometry::Box& box, D
 ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborList& list,
                          const ForceScratch& scratch);
 
+/// Whether the next evaluation would look for the pairs that hold a spring anew (the list was
+/// rebuilt or its springs set since the last one): prepare_forces's test, without its effect.
+[[nodiscard]] bool forces_need_spring_search(const Disks& disks, const NeighborList& list,
+                                             const ForceScratch& scratch);
+/// One force block's part of disk_forces_of_team, on the calling thread's work space, for a
+/// time loop that runs the blocks of several steps in its own order (Simulation's wavefront):
+/// the same arithmetic, and the block's spill list refilled with this evaluation's spills.
+void disk_forces_of_block(const EngineParams& params, const geometry::Box& box, Disks& disks,
+                          NeighborList& list, ForceScratch& scratch, std::size_t block);
+/// disk_forces_of_team's disk–intruder part alone (serial, after the blocks).
+void intruder_forces(const EngineParams& params, const geometry::Box& box, const Disks& disks,
+                     Intruder& intruder, NeighborList& list, ForceScratch& scratch);
+/// The spills of the blocks [first_block, last_block) to the disks [first, last), in block
+/// order: finish_forces's spill additions for those disks, where no other block spills to them.
+void add_block_spills(Disks& disks, const ForceScratch& scratch, std::size_t first_block,
+                      std::size_t last_block, std::uint32_t first, std::uint32_t last);
+
 /// finish_forces's spills and intruder forces for the disks [first, last) only, the same
 /// additions in the same order (a team's threads finish their own disks in parallel; the fixed
 /// grains and the statistics are left to finish_forces).

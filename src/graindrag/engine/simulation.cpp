@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -68,6 +69,12 @@ void Simulation::run(std::uint64_t n_steps) {
             s += run_team_steps(n_steps - s, fused);  // as many steps as one team can take
             continue;
         }
+        if (team_path && wavefront_cooldown_ == 0 && wavefront_depth() > 1)
+            if (const std::uint64_t done = run_wavefront_steps(n_steps - s, fused)) {
+                s += done;
+                continue;
+            }
+        if (wavefront_cooldown_ > 0) --wavefront_cooldown_;
         ++s;
         if (fused) kick_intruder(state_.intruder, h);  // the closing kick of step s − 1
         kick_intruder(state_.intruder, h);
@@ -78,6 +85,7 @@ void Simulation::run(std::uint64_t n_steps) {
             const double max_displacement2 =
                 kick_drift_disks(state_.box, d, h, mu_b_g, dt, list_.reference_positions(), fused);
             displacement_bound_ = std::sqrt(max_displacement2);  // exact on this path
+            last_max_speed2_ = std::numeric_limits<double>::infinity();  // not measured here
             if (list_.stale(max_displacement2, d, state_.intruder)) rebuild_list();
             // kick_drift_disks left the mobile forces at zero. Throws with the state at the
             // end of this step's force evaluation.
@@ -92,6 +100,7 @@ void Simulation::run(std::uint64_t n_steps) {
         scratch_.first_block.clear();
         const double max_speed2 =
             kick_drift_disk_range_speed(state_.box, d, 0, d.n_mobile, h, mu_b_g, dt, fused);
+        last_max_speed2_ = max_speed2;
         double bound = grown_displacement_bound(displacement_bound_, max_speed2);
         bool stale = list_.stale(bound * bound, d, state_.intruder);
         if (stale) {  // near the skin: the exact displacement decides, as without the bound
@@ -175,6 +184,10 @@ std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_fir
             // Every thread takes the same max (order-free) and so the same branches below.
             double max_speed2 = 0.0;
             for (std::size_t t = 0; t < n_threads; ++t) max_speed2 = std::max(max_speed2, thread_max[t].value);
+#ifdef GRAINDRAG_OPENMP
+#pragma omp master
+#endif
+            last_max_speed2_ = max_speed2;
             double grown = grown_displacement_bound(bound, max_speed2);
             bool stale_now = list_.stale(grown * grown, d, state_.intruder);
             if (stale_now) {  // near the skin: the exact displacement decides (one more barrier)

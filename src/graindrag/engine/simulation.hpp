@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "graindrag/engine/forces.hpp"
 #include "graindrag/engine/params.hpp"
 #include "graindrag/engine/state.hpp"
 #include "graindrag/engine/team_balance.hpp"
+#include "graindrag/engine/window_snapshot.hpp"
 
 namespace graindrag::engine {
 
@@ -48,16 +50,34 @@ public:
     /// Heap bytes the time loop holds: disk state, neighbour list with springs and rebuild
     /// reference, force work space (what `memory_bytes_per_grain` in the manifest reports).
     [[nodiscard]] std::size_t memory_bytes() const {
-        return state_.disks.memory_bytes() + list_.memory_bytes() + scratch_.memory_bytes();
+        return state_.disks.memory_bytes() + list_.memory_bytes() + scratch_.memory_bytes() +
+               snapshot_.memory_bytes();
     }
 
     /// Fix which force blocks each thread of the team runs (TeamBalance::pin; tests and
     /// benchmarks): thread t takes [first_block[t], first_block[t + 1]). Results do not change.
     void pin_team_split(std::vector<std::size_t> first_block);
 
+    /// Most steps of one wavefront window (temporal blocking, simulation_wavefront.cpp): on one
+    /// thread, in a bed without intruder, run() advances up to this many steps in one pass over
+    /// the bed. 0 (the default): auto, wavefront_auto_depth from N = wavefront_min_disks on;
+    /// 1: never. Results do not change.
+    void set_wavefront_depth(std::size_t depth);
+    /// Windows run to the end and windows undone (a step in them needed a rebuild or blew up).
+    [[nodiscard]] std::uint64_t wavefront_windows() const { return wavefront_windows_; }
+    [[nodiscard]] std::uint64_t wavefront_rollbacks() const { return wavefront_rollbacks_; }
+    static constexpr std::size_t wavefront_max_depth = 16;
+    static constexpr std::size_t wavefront_auto_depth = 4;
+    static constexpr std::size_t wavefront_min_disks = 65536;
+
 private:
     /// Steps [0, max_steps) of run() on a team of threads; returns how many it completed.
     std::uint64_t run_team_steps(std::uint64_t max_steps, bool fused_first);
+    /// Up to max_steps steps of run() as one wavefront window; 0 where it does not apply or the
+    /// window was undone (the caller then takes a step the ordinary way).
+    std::uint64_t run_wavefront_steps(std::uint64_t max_steps, bool fused_first);
+    /// The wavefront depth to use now (1: off).
+    [[nodiscard]] std::size_t wavefront_depth() const;
     /// Build the neighbour list at the current positions (and reset the displacement bound).
     void rebuild_list();
     /// displacement_bound_ after one more step whose fastest disk had |v|² = max_speed2.
@@ -85,9 +105,18 @@ private:
     /// (|r − r_build|, which the kick-drift no longer reads) is taken only when this bound would
     /// make the list stale, so the list is rebuilt at exactly the same steps.
     double displacement_bound_ = 0.0;
+    /// max |v|² after the last step's kicks (the wavefront's guard), unknown (∞) at the start.
+    double last_max_speed2_ = std::numeric_limits<double>::infinity();
     TeamBalance balance_;
     std::vector<BlockLoad> block_loads_;
     std::vector<double> kick_drift_ticks_;
+    // The wavefront (simulation_wavefront.cpp).
+    std::size_t wavefront_depth_ = 0;
+    std::size_t wavefront_cooldown_ = 0;     ///< ordinary steps to take before the next window
+    std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach
+    std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
+    std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0;
+    WindowSnapshot snapshot_;
 };
 
 }  // namespace graindrag::engine

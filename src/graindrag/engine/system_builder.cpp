@@ -153,11 +153,22 @@ State build_packed_state(const SystemParams& system, const IntruderParams& intru
 std::vector<std::size_t> space_filling_order(const geometry::Box& box, const std::vector<Vec2>& positions) {
     std::vector<std::size_t> order(positions.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const auto strip = [&](std::size_t i) { return std::floor((positions[i].y + 0.5 * box.length_y) / 2.0); };
+    constexpr double strip_width = 2.0;  // [d]
+    const auto n_strips = static_cast<long>(std::ceil(box.length_y / strip_width));
+    // Periodic in y, the strips are visited folded, 0, S−1, 1, S−2, …: every strip then lies
+    // within two places of both its neighbours, the bottom one's across the boundary included,
+    // so a disk's partners lie within about three strips of it in the numbering (in plain
+    // order those of the first strip would lie in the last, a whole bed ahead).
+    const auto key = [&](std::size_t i) {
+        const auto strip = static_cast<long>(std::floor((positions[i].y + 0.5 * box.length_y) / strip_width));
+        if (!box.periodic_y) return strip;
+        const long s = std::clamp<long>(strip, 0, n_strips - 1);  // (y = L_y/2 after rounding)
+        return std::min(2 * s, 2 * (n_strips - s) - 1);
+    };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const double sa = strip(a), sb = strip(b);
+        const long sa = key(a), sb = key(b);
         if (sa != sb) return sa < sb;
-        const bool reverse = static_cast<long>(sa) % 2 != 0;
+        const bool reverse = sa % 2 != 0;
         return reverse ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
     });
     return order;

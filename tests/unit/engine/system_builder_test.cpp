@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <numeric>
 #include <vector>
@@ -85,9 +87,28 @@ TEST(LoadedState, ShuffledGrainsAreRenumberedAsThePackerNumbersThem) {
 }
 
 TEST(LoadedState, SpaceFillingOrderWalksStripsInAlternatingDirections) {
-    const geometry::Box box{20.0, 8.0, true};
+    const geometry::Box box{20.0, 8.0, false};
     // Two strips of 2 d: y in [-4, -2) and [-2, 0); x ascending in the first, descending in
     // the second; equal positions keep their input order.
     const std::vector<Vec2> positions{{3.0, -1.0}, {-5.0, -3.5}, {1.0, -3.0}, {-2.0, -1.5}, {1.0, -3.0}, {7.0, -1.9}};
     EXPECT_EQ(space_filling_order(box, positions), (std::vector<std::size_t>{1, 2, 4, 5, 0, 3}));
+}
+
+// Periodic in y the strips are visited folded, 0, S−1, 1, S−2, …, alternating direction in the
+// order of the visit: the bottom strip's neighbour across the boundary comes next, and no two
+// neighbouring strips lie more than two places apart.
+TEST(LoadedState, SpaceFillingOrderFoldsTheStripsOfAPeriodicBox) {
+    const geometry::Box box{20.0, 10.0, true};  // five strips of 2 d from y = -5
+    // Two grains per strip s = 0…4, at x = ±1 (the first of each pair at −1).
+    std::vector<Vec2> positions;
+    for (int s = 0; s < 5; ++s)
+        for (const double x : {-1.0, 1.0}) positions.push_back({x, -5.0 + 2.0 * s + 1.0});
+    // Visit 0, 4, 1, 3, 2: ascending x in strips 0, 1, 2 (places 0, 2, 4), descending in 4, 3.
+    EXPECT_EQ(space_filling_order(box, positions),
+              (std::vector<std::size_t>{0, 1, 9, 8, 2, 3, 7, 6, 4, 5}));
+    std::vector<double> place_of_strip(5);
+    const auto order = space_filling_order(box, positions);
+    for (std::size_t k = 0; k < order.size(); ++k) place_of_strip[order[k] / 2] = static_cast<double>(k / 2);
+    for (int s = 0; s < 5; ++s)
+        EXPECT_LE(std::abs(place_of_strip[s] - place_of_strip[(s + 1) % 5]), 2.0) << "strips " << s << ", " << s + 1;
 }

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// The time loop's wavefront: several steps in one pass over a large bed (engine layer).
+//
+// Beyond the last-level cache a step costs what it moves through memory (docs/performance.md,
+// session 11): about 370 bytes per grain, twice over the disks (kick-drift, then forces). The
+// wavefront runs a window of W steps as W fronts that sweep the force blocks together, each a
+// few blocks behind the one before, so that a block's data come from memory once per window and
+// are reused by the W steps while they are still in the cache.
+//
+// Why the order is allowed. The list is half (i < j) and numbered in space-filling strips, so
+// the pairs of block b reach no further than block b + L (L, the reach, found after each
+// rebuild). Step k at block b needs the positions of step k in blocks b … b + L and, for its
+// kick, the forces of step k − 1 on block b complete: its own contacts (block b's pass) and the
+// spills from blocks b − L … b − 1. With the kick-drift front of step k at block t − kS and its
+// force front L blocks behind (S = L + 1), every step finds what it needs done and nothing it
+// reads changed by a later step. The arithmetic per disk is that of run()'s ordinary step: the
+// same kick-drift per block range, the same contact law, the spills added in the same block
+// order; so the trajectory is the same, bit for bit (tested).
+//
+// Why it may be undone. run() decides at every step from the step's max |v| whether the list
+// is still valid, before that step's forces; in the window the forces of early blocks come
+// before the kicks of late ones. The window therefore starts only when the displacement bound
+// grown at twice the last max |v| stays clear of the skin for W steps, saves what it changes
+// (WindowSnapshot, range by range as the first front reaches it), and afterwards replays run()'s
+// decisions from the steps' max |v|: if a step would have needed a rebuild (or its forces blew
+// up) the window is undone and its steps are taken the ordinary way.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "graindrag/engine/integrator.hpp"
+#include "graindrag/engine/simulation.hpp"
+
+namespace graindrag::engine {
+namespace {
+
+/// The block of row `row` (the blocks' row ranges ascend and tile [0, n_mobile)).
+std::size_t block_of(const std::vector<BlockRange>& ranges, std::uint32_t row) {
+    const auto it = std::upper_bound(ranges.begin(), ranges.end(), row,
+                                     [](std::uint32_t r, const BlockRange& b) { return r < b.row_begin; });
+    return static_cast<std::size_t>(it - ranges.begin()) - 1;
+}
+
+/// L: how many blocks ahead of its own the partners of a block's pairs lie, at most (the fixed
+/// wall grains, which do not move, left out).
+std::size_t partner_block_reach(const NeighborList& list, const std::vector<BlockRange>& ranges,
+                                std::size_t n_mobile) {
+    std::size_t reach = 0;
+    for (std::size_t b = 0; b < ranges.size(); ++b) {
+        std::uint32_t last = 0;
+        for (std::size_t p = ranges[b].pair_begin; p < ranges[b].pair_end; ++p)
+            if (list.pairs[p].j < n_mobile) last = std::max(last, list.pairs[p].j);
+        if (last >= ranges[b].row_end) reach = std::max(reach, block_of(ranges, last) - b);
+    }
+    return reach;
+}
+
+}  // namespace
+
+void Simulation::set_wavefront_depth(std::size_t depth) {
+    wavefront_depth_ = std::min(depth, wavefront_max_depth);
+}
+
+std::size_t Simulation::wavefront_depth() const {
+    if (state_.intruder.present || team_size_for(state_.disks.size()) > 1) return 1;
+    if (wavefront_depth_ > 0) return wavefront_depth_;
+    return state_.disks.n_mobile >= wavefront_min_disks ? wavefront_auto_depth : 1;
+}
+
+std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {
+    Disks& d = state_.disks;
+    const std::size_t depth = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
+    if (depth < 2 || !std::isfinite(last_max_speed2_)) return 0;
+    // The guard: the bound grown at twice the last step's fastest disk for all W steps.
+    double guard = displacement_bound_;
+    for (std::size_t k = 0; k < depth; ++k) guard = grown_displacement_bound(guard, 4.0 * last_max_speed2_);
+    if (list_.stale(guard * guard, d, state_.intruder)) return 0;
+    // Right after a rebuild (or new springs) the ordinary step finds the springs' pairs first.
+    if (forces_need_spring_search(d, list_, scratch_)) return 0;
+    prepare_forces(d, list_, scratch_);
+    const std::vector<BlockRange>& ranges = scratch_.ranges;
+    const std::size_t n_blocks = ranges.size();
+    if (wavefront_reach_build_ != list_.rebuild_count) {
+        wavefront_reach_ = partner_block_reach(list_, ranges, d.n_mobile);
+        wavefront_reach_build_ = list_.rebuild_count;
+    }
+    const std::size_t reach = wavefront_reach_, lag = reach + 1;
+    // Fronts that do not overlap save nothing (the steps follow each other, block by block):
+    // auto depth leaves such beds to the ordinary step; a depth set by hand runs them (tests).
+    if (wavefront_depth_ == 0 && (depth - 1) * lag >= n_blocks) return 0;
+
+    const double dt = params_.dt, h = 0.5 * dt;
+    const double mu_b_g = params_.basal_mu * params_.gravity;
+    std::array<double, wavefront_max_depth> max_speed2{};
+    std::array<bool, wavefront_max_depth> blow_up{};
+    snapshot_.begin(d, list_);
+    clear_fixed_forces(d);  // their spills are added once, by finish_forces after the window
+    scratch_.first_block.clear();
+    // At sweep t, step k kicks and drifts block t − kS, then takes the forces of block t − kS − L.
+    const std::size_t n_sweeps = n_blocks + reach + (depth - 1) * lag;
+    for (std::size_t t = 0; t < n_sweeps; ++t) {
+        for (std::size_t k = 0; k < depth && k * lag <= t; ++k) {
+            const std::size_t b = t - k * lag;
+            if (b < n_blocks) {
+                const BlockRange& r = ranges[b];
+                if (k == 0)
+                    snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
+                else
+                    add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
+                const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
+                                                              mu_b_g, dt, k > 0 || fused_first);
+                max_speed2[k] = std::max(max_speed2[k], v2);
+            }
+            if (b >= reach && b - reach < n_blocks) {
+                const std::size_t f = b - reach;
+                if (k == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
+                disk_forces_of_block(params_, state_.box, d, list_, scratch_, f);
+                blow_up[k] = blow_up[k] || scratch_.blocks[f].max_overlap > params_.max_overlap;
+            }
+        }
+    }
+    // run()'s decisions, step by step, from the steps' max |v|: the list must have stayed valid
+    // (without the exact displacement, which the window did not take) and no step blown up.
+    double bound = displacement_bound_;
+    bool undo = false;
+    for (std::size_t k = 0; k < depth && !undo; ++k) {
+        bound = grown_displacement_bound(bound, max_speed2[k]);
+        undo = list_.stale(bound * bound, d, state_.intruder) || blow_up[k];
+    }
+    if (undo) {
+        snapshot_.restore(d, list_);
+        // The blocks' lists of the pairs holding a spring describe the last step of the window:
+        // found again at the next evaluation.
+        for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
+        ++wavefront_rollbacks_;
+        wavefront_cooldown_ = depth;
+        return 0;
+    }
+    for (std::size_t k = 0; k < depth; ++k) {
+        state_.step += 1;
+        state_.time += dt;
+    }
+    displacement_bound_ = bound;
+    last_max_speed2_ = max_speed2[depth - 1];
+    ++wavefront_windows_;
+    intruder_forces(params_, state_.box, d, state_.intruder, list_, scratch_);  // (none: resets)
+    stats_ = finish_forces(d, state_.intruder, list_, scratch_);  // the last step's spills
+    check_force_stats();
+    return depth;
+}
+
+}  // namespace graindrag::engine

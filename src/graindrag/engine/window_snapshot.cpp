@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// What a window of steps changes, saved as the window's first step reaches it (engine layer).
+#include "graindrag/engine/window_snapshot.hpp"
+
+#include <algorithm>
+
+namespace graindrag::engine {
+namespace {
+
+template <class T>
+void copy_range(const std::vector<T>& from, std::vector<T>& to, std::size_t first, std::size_t last) {
+    std::copy(from.begin() + static_cast<std::ptrdiff_t>(first), from.begin() + static_cast<std::ptrdiff_t>(last),
+              to.begin() + static_cast<std::ptrdiff_t>(first));
+}
+
+}  // namespace
+
+void WindowSnapshot::begin(const Disks& disks, const NeighborList& list) {
+    const std::size_t n = disks.n_mobile;
+    position_.resize(n);
+    velocity_.resize(n);
+    image_x_.resize(n);
+    angle_.resize(n);
+    angular_velocity_.resize(n);
+    load_.resize(n);
+    spring_.resize(list.pair_spring.size());
+    disk_ranges_.clear();
+    spring_ranges_.clear();
+}
+
+void WindowSnapshot::save_disks(const Disks& disks, std::size_t first, std::size_t last) {
+    last = std::min(last, disks.n_mobile);
+    if (first >= last) return;
+    copy_range(disks.position, position_, first, last);
+    copy_range(disks.velocity, velocity_, first, last);
+    copy_range(disks.image_x, image_x_, first, last);
+    copy_range(disks.angle, angle_, first, last);
+    copy_range(disks.angular_velocity, angular_velocity_, first, last);
+    copy_range(disks.load, load_, first, last);
+    disk_ranges_.push_back({first, last});
+}
+
+void WindowSnapshot::save_springs(const NeighborList& list, std::size_t first, std::size_t last) {
+    if (first >= last) return;
+    copy_range(list.pair_spring, spring_, first, last);
+    spring_ranges_.push_back({first, last});
+}
+
+void WindowSnapshot::restore(Disks& disks, NeighborList& list) const {
+    for (const Range& r : disk_ranges_) {
+        copy_range(position_, disks.position, r.first, r.last);
+        copy_range(velocity_, disks.velocity, r.first, r.last);
+        copy_range(image_x_, disks.image_x, r.first, r.last);
+        copy_range(angle_, disks.angle, r.first, r.last);
+        copy_range(angular_velocity_, disks.angular_velocity, r.first, r.last);
+        copy_range(load_, disks.load, r.first, r.last);
+    }
+    for (const Range& r : spring_ranges_) copy_range(spring_, list.pair_spring, r.first, r.last);
+}
+
+std::size_t WindowSnapshot::memory_bytes() const {
+    return heap_bytes(position_) + heap_bytes(velocity_) + heap_bytes(image_x_) + heap_bytes(angle_) +
+           heap_bytes(angular_velocity_) + heap_bytes(load_) + heap_bytes(spring_) + heap_bytes(disk_ranges_) +
+           heap_bytes(spring_ranges_);
+}
+
+}  // namespace graindrag::engine

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+// The wavefront (several steps per pass over the bed) gives the ordinary time loop's trajectory.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#ifdef GRAINDRAG_OPENMP
+#include <omp.h>
+#endif
+
+#include <fmt/format.h>
+
+#include "../support/two_body.hpp"
+#include "graindrag/core/error.hpp"
+#include "graindrag/engine/forces.hpp"
+#include "graindrag/engine/simulation.hpp"
+#include "graindrag/engine/system_builder.hpp"
+
+using namespace graindrag;
+using namespace graindrag::engine;
+
+namespace {
+/// The time loop on one thread (the wavefront's only case), the thread count restored after.
+class OneThread {
+public:
+#ifdef GRAINDRAG_OPENMP
+    OneThread() : saved_(omp_get_max_threads()) { omp_set_num_threads(1); }
+    ~OneThread() { omp_set_num_threads(saved_); }
+private:
+    int saved_;
+#endif
+};
+
+EngineParams model() {
+    auto p = support::paper_params();
+    p.basal_mu = 0.2;
+    p.gravity = 1e-4;
+    return p;
+}
+
+/// Every position, periodic image, velocity, angle, ω and load the same, bit for bit.
+void expect_identical(const State& a, const State& b) {
+    ASSERT_EQ(a.step, b.step);
+    ASSERT_EQ(a.time, b.time);
+    ASSERT_EQ(a.disks.size(), b.disks.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.disks.size(); ++i)
+        differ += !(a.disks.position[i] == b.disks.position[i] && a.disks.velocity[i] == b.disks.velocity[i] &&
+                    a.disks.image_x[i] == b.disks.image_x[i] && a.disks.angle[i] == b.disks.angle[i] &&
+                    a.disks.angular_velocity[i] == b.disks.angular_velocity[i] &&
+                    a.disks.load[i].force == b.disks.load[i].force && a.disks.load[i].torque == b.disks.load[i].torque);
+    EXPECT_EQ(differ, 0u) << "of " << a.disks.size() << " disks";
+}
+
+/// A bed without intruder: 8400 grains (4 force blocks), a gas of random velocities in room
+/// to move (rebuilds, sparse and dense blocks).
+State gas(bool periodic_y) {
+    State s = build_packed_state(SystemParams{.n_grains = 8400, .periodic_y = periodic_y},
+                                 IntruderParams{.present = false},
+                                 PackingParams{.seed = 6, .velocity_spread = 0.02});
+    support::dilate(s, 1.01);
+    return s;
+}
+}  // namespace
+
+// Windows of 2, 3, 4 and 8 steps give the ordinary loop's trajectory over many rebuilds, in a
+// fully periodic bed (folded numbering, spills across the y boundary) and between bumpy walls
+// with basal friction (spills to the fixed wall grains, whose loads are compared too).
+TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
+    const OneThread one_thread;
+    for (const bool periodic_y : {true, false}) {
+        const State start = gas(periodic_y);
+        ASSERT_EQ(force_block_count(start.disks.n_mobile), 4u);
+        Simulation ordinary(model(), start);
+        ordinary.set_wavefront_depth(1);
+        ordinary.run(400);
+        EXPECT_EQ(ordinary.wavefront_windows(), 0u);
+        EXPECT_GT(ordinary.neighbor_list().rebuild_count, 3u) << "the test should cross rebuilds";
+        for (const std::size_t depth : {2u, 3u, 4u, 8u}) {
+            SCOPED_TRACE(fmt::format("periodic_y = {}, depth {}", periodic_y, depth));
+            Simulation windowed(model(), start);
+            windowed.set_wavefront_depth(depth);
+            for (int chunk = 0; chunk < 4; ++chunk) windowed.run(100);  // windows cut at run()'s end
+            EXPECT_GT(windowed.wavefront_windows() * depth, 200u) << "most steps should run in windows";
+            EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
+            EXPECT_EQ(windowed.last_force_stats().n_contacts, ordinary.last_force_stats().n_contacts);
+            EXPECT_EQ(windowed.last_force_stats().max_overlap, ordinary.last_force_stats().max_overlap);
+            expect_identical(windowed.state(), ordinary.state());
+            EXPECT_EQ(windowed.neighbor_list().springs().size(), ordinary.neighbor_list().springs().size());
+        }
+    }
+}
+
+// A blow-up inside a window: the window is undone and the run stops where the ordinary loop
+// stops, with the same state and forces and the same message.
+TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
+    const OneThread one_thread;
+    const State start = gas(true);
+    double largest = 0.0;
+    std::uint64_t largest_at = 0;
+    {
+        Simulation probe(model(), start);
+        probe.set_wavefront_depth(1);
+        for (std::uint64_t s = 1; s <= 200; ++s) {
+            probe.step();
+            if (probe.last_force_stats().max_overlap > largest) {
+                largest = probe.last_force_stats().max_overlap;
+                largest_at = s;
+            }
+        }
+    }
+    ASSERT_GT(largest_at, 20u) << "the largest overlap must come after some steps";
+    EngineParams strict = model();
+    strict.max_overlap = largest * (1.0 - 1e-9);
+    std::vector<State> stopped;
+    std::vector<std::string> messages;
+    for (const std::size_t depth : {1u, 4u}) {
+        Simulation sim(strict, start);
+        sim.set_wavefront_depth(depth);
+        try {
+            sim.run(200);
+            ADD_FAILURE() << "depth " << depth << ": no blow-up reported";
+        } catch (const graindrag::SimulationError& e) {
+            messages.emplace_back(e.what());
+        }
+        if (depth > 1) {
+            EXPECT_GT(sim.wavefront_windows(), 0u);
+            EXPECT_GE(sim.wavefront_rollbacks(), 1u);
+        }
+        stopped.push_back(sim.state());
+    }
+    ASSERT_EQ(messages.size(), 2u);
+    EXPECT_EQ(messages[0], messages[1]);
+    expect_identical(stopped[0], stopped[1]);
+}
+
+// The depth by hand and automatic: on for large beds without intruder, off with one.
+TEST(Wavefront, RunsOnlyWithoutIntruder) {
+    const OneThread one_thread;
+    const State start = build_packed_state(SystemParams{.n_grains = 400}, IntruderParams{.angle = 0.3},
+                                           PackingParams{.seed = 9});
+    Simulation sim(model(), start);
+    sim.set_wavefront_depth(4);
+    sim.run(50);
+    EXPECT_EQ(sim.wavefront_windows(), 0u) << "the intruder couples every block: no windows";
+}
