@@ -672,7 +672,7 @@ void scatter_contacts(std::size_t m, std::uint32_t row_end, double* __restrict c
 template <bool ReducedMass>
 void disk_block(const contact::ContactParams& law, double dt, const geometry::Box& box,
                 Disks& d, NeighborList& list, const BlockRange& range, bool find_spring_pairs,
-                ForceBlock& blk, ContactChunk& work) {
+                ForceBlock& blk, ContactChunk& work, BlockPrefetch prefetch = BlockPrefetch::by_bed_size) {
     constexpr std::size_t chunk = ContactChunk::chunk;
     // Compact in the screening where more than 30% of this block's pairs touched last time
     // (the break-even measured between the two screen_pairs variants). Speed only: both give
@@ -714,7 +714,8 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
     constexpr std::size_t min_disks_to_prefetch = 16384;
     const auto n_disks = static_cast<std::uint32_t>(d.size());
     const bool large_bed = d.size() >= min_disks_to_prefetch;
-    const bool prefetch_springs = d.size() >= 4 * min_disks_to_prefetch;
+    const bool prefetch_disks = large_bed && prefetch == BlockPrefetch::by_bed_size;
+    const bool prefetch_springs = d.size() >= 4 * min_disks_to_prefetch && prefetch == BlockPrefetch::by_bed_size;
     if (large_bed && find_spring_pairs) {
         const auto n_mobile = static_cast<std::uint32_t>(d.n_mobile);
         std::uint32_t reach = 0;
@@ -723,7 +724,7 @@ void disk_block(const contact::ContactParams& law, double dt, const geometry::Bo
         blk.partner_reach = reach;
     }
     const std::uint32_t lookahead = std::clamp<std::uint32_t>(blk.partner_reach, 1024, 8192);
-    std::uint32_t prefetched = large_bed ? range.row_begin : n_disks;
+    std::uint32_t prefetched = prefetch_disks ? range.row_begin : n_disks;
     for (std::size_t c0 = range.pair_begin; c0 < range.pair_end; c0 += chunk) {
         const std::size_t c1 = std::min(c0 + chunk, range.pair_end);
         const std::uint32_t ahead = std::min(pairs[c1 - 1].i + lookahead, n_disks);
@@ -936,14 +937,15 @@ bool forces_need_spring_search(const Disks& disks, const NeighborList& list, con
 }
 
 void disk_forces_of_block(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          NeighborList& list, ForceScratch& scratch, std::size_t block) {
+                          NeighborList& list, ForceScratch& scratch, std::size_t block,
+                          BlockPrefetch prefetch) {
     ContactChunk& work = scratch.chunk_work[static_cast<std::size_t>(thread_index())];
     if (params.contact.damping == contact::DampingModel::reduced_mass)
         disk_block<true>(params.contact, params.dt, box, disks, list, scratch.ranges[block],
-                         scratch.find_spring_pairs, scratch.blocks[block], work);
+                         scratch.find_spring_pairs, scratch.blocks[block], work, prefetch);
     else
         disk_block<false>(params.contact, params.dt, box, disks, list, scratch.ranges[block],
-                          scratch.find_spring_pairs, scratch.blocks[block], work);
+                          scratch.find_spring_pairs, scratch.blocks[block], work, prefetch);
 }
 
 void intruder_forces(const EngineParams& params, const geometry::Box& box, const Disks& disks,

@@ -154,11 +154,16 @@ ForceStats finish_forces(Disks& disks, const Intruder& intruder, const NeighborL
 /// rebuilt or its springs set since the last one): prepare_forces's test, without its effect.
 [[nodiscard]] bool forces_need_spring_search(const Disks& disks, const NeighborList& list,
                                              const ForceScratch& scratch);
+/// Software prefetches of a block's pass (speed only): by the bed's size (the disks ahead of
+/// the rows from N = 16384, the springs to be gathered from 65536), or none (all of it is in
+/// the cache already).
+enum class BlockPrefetch { by_bed_size, none };
 /// One force block's part of disk_forces_of_team, on the calling thread's work space, for a
 /// time loop that runs the blocks of several steps in its own order (Simulation's wavefront):
 /// the same arithmetic, and the block's spill list refilled with this evaluation's spills.
 void disk_forces_of_block(const EngineParams& params, const geometry::Box& box, Disks& disks,
-                          NeighborList& list, ForceScratch& scratch, std::size_t block);
+                          NeighborList& list, ForceScratch& scratch, std::size_t block,
+                          BlockPrefetch prefetch = BlockPrefetch::by_bed_size);
 /// disk_forces_of_team's disk–intruder part alone (serial, after the blocks).
 void intruder_forces(const EngineParams& params, const geometry::Box& box, const Disks& disks,
                      Intruder& intruder, NeighborList& list, ForceScratch& scratch);

@@ -114,11 +114,16 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
             if (b >= reach && b - reach < n_blocks) {
                 const std::size_t f = b - reach;
                 if (k == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
-                disk_forces_of_block(params_, state_.box, d, list_, scratch_, f);
+                // The first front finds the disks ahead and the springs in memory, as an
+                // ordinary step does; the later ones find them in the cache, where the
+                // prefetches only cost instructions.
+                disk_forces_of_block(params_, state_.box, d, list_, scratch_, f,
+                                     k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
                 blow_up[k] = blow_up[k] || scratch_.blocks[f].max_overlap > params_.max_overlap;
             }
         }
     }
+    snapshot_.finish();
     // run()'s decisions, step by step, from the steps' max |v|: the list must have stayed valid
     // (without the exact displacement, which the window did not take) and no step blown up.
     double bound = displacement_bound_;

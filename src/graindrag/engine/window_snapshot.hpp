@@ -23,6 +23,8 @@ public:
     void save_disks(const Disks& disks, std::size_t first, std::size_t last);
     /// Save the springs of the pairs [first, last).
     void save_springs(const NeighborList& list, std::size_t first, std::size_t last);
+    /// After the last save of a window: the copies complete (they bypass the caches).
+    void finish() const;
     /// Put back every range saved since begin().
     void restore(Disks& disks, NeighborList& list) const;
     /// Heap bytes held.
