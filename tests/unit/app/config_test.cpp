@@ -67,4 +67,8 @@ TEST(Config, ErrorsNameKeyValueRangeAndOrigin) {
     EXPECT_NE(error_of(std::nullopt, {"contact.damping=viscous"}).find("\"constant\""), std::string::npos);
     EXPECT_NE(error_of(std::nullopt, {"time.dt=0.5"}).find("t_c,min/10"), std::string::npos);
     EXPECT_EQ(error_of(std::nullopt, {"time.dt=0.5", "time.allow_large_dt=true"}), "");
+    const auto w = error_of(std::nullopt, {"run.wavefront_steps=17"});
+    EXPECT_NE(w.find("run.wavefront_steps = 17"), std::string::npos) << w;
+    EXPECT_NE(w.find("[0, 16]"), std::string::npos) << w;
+    EXPECT_EQ(load_config(std::nullopt, {"run.wavefront_steps=16"}).wavefront_steps, 16u);
 }
