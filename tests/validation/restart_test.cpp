@@ -12,6 +12,7 @@
 #endif
 
 #include "../support/scratch_dir.hpp"
+#include "../support/largest_overlap.hpp"
 #include "../support/two_body.hpp"
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/forces.hpp"
@@ -165,18 +166,7 @@ TEST(Determinism, BlowUpStopsAtTheSameStepAndStateOnAnyThreadCount) {
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
     // The bound: just below the largest overlap of 300 steps, so that it is crossed mid-run.
-    double largest = 0.0;
-    std::uint64_t largest_at = 0;
-    {
-        Simulation probe(model(), start);
-        for (std::uint64_t s = 1; s <= 300; ++s) {
-            probe.step();
-            if (probe.last_force_stats().max_overlap > largest) {
-                largest = probe.last_force_stats().max_overlap;
-                largest_at = s;
-            }
-        }
-    }
+    const auto [largest, largest_at] = support::largest_overlap(model(), start, 300);
     ASSERT_GT(largest_at, 20u) << "the largest overlap must come after some steps";
     EngineParams strict = model();
     strict.max_overlap = largest * (1.0 - 1e-9);

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "../support/largest_overlap.hpp"
 #include "../support/two_body.hpp"
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/forces.hpp"
@@ -96,19 +97,7 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
 TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
     const OneThread one_thread;
     const State start = gas(true);
-    double largest = 0.0;
-    std::uint64_t largest_at = 0;
-    {
-        Simulation probe(model(), start);
-        probe.set_wavefront_depth(1);
-        for (std::uint64_t s = 1; s <= 200; ++s) {
-            probe.step();
-            if (probe.last_force_stats().max_overlap > largest) {
-                largest = probe.last_force_stats().max_overlap;
-                largest_at = s;
-            }
-        }
-    }
+    const auto [largest, largest_at] = support::largest_overlap(model(), start, 200);
     ASSERT_GT(largest_at, 20u) << "the largest overlap must come after some steps";
     EngineParams strict = model();
     strict.max_overlap = largest * (1.0 - 1e-9);
