@@ -36,6 +36,15 @@ inline engine::EngineParams paper_params(double e_n = 0.9, double mu = 0.2) {
     return p;
 }
 
+/// paper_params with basal friction (μ_b = 0.2, g = 10⁻⁴ k_n d/m, the engine default g):
+/// the full model of the determinism tests.
+inline engine::EngineParams paper_params_with_basal_friction() {
+    engine::EngineParams p = paper_params();
+    p.basal_mu = 0.2;
+    p.gravity = 1e-4;
+    return p;
+}
+
 /// An intruder that cannot move (mass and inertia effectively infinite) at the origin.
 inline engine::Intruder fixed_intruder(double r1, double r2, double angle) {
     engine::Intruder b;

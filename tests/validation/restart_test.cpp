@@ -29,12 +29,7 @@ State small_bed() {
     IntruderParams in{.angle = 0.3, .drag_force = 0.1};
     return build_packed_state(sys, in, PackingParams{.seed = 9});
 }
-EngineParams model() {
-    auto p = support::paper_params();
-    p.basal_mu = 0.2;
-    p.gravity = 1e-4;
-    return p;
-}
+EngineParams model() { return support::paper_params_with_basal_friction(); }
 void expect_identical(const State& a, const State& b) {
     ASSERT_EQ(a.step, b.step);
     ASSERT_EQ(a.disks.size(), b.disks.size());

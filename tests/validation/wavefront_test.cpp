@@ -32,12 +32,7 @@ private:
 #endif
 };
 
-EngineParams model() {
-    auto p = support::paper_params();
-    p.basal_mu = 0.2;
-    p.gravity = 1e-4;
-    return p;
-}
+EngineParams model() { return support::paper_params_with_basal_friction(); }
 
 /// Every position, periodic image, velocity, angle, ω and load the same, bit for bit.
 void expect_identical(const State& a, const State& b) {
