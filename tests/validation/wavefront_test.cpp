@@ -48,6 +48,16 @@ void expect_identical(const State& a, const State& b) {
     EXPECT_EQ(differ, 0u) << "of " << a.disks.size() << " disks";
 }
 
+/// The contact histories the same, record by record (pairs and spring values).
+void expect_same_springs(const Simulation& a, const Simulation& b) {
+    const auto sa = a.neighbor_list().springs(), sb = b.neighbor_list().springs();
+    ASSERT_EQ(sa.size(), sb.size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < sa.size(); ++k)
+        differ += !(sa[k].i == sb[k].i && sa[k].j == sb[k].j && sa[k].spring == sb[k].spring);
+    EXPECT_EQ(differ, 0u) << "of " << sa.size() << " springs";
+}
+
 /// A bed without intruder: 8400 grains (4 force blocks), a gas of random velocities in room
 /// to move (rebuilds, sparse and dense blocks).
 State gas(bool periodic_y) {
@@ -82,7 +92,7 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
             EXPECT_EQ(windowed.last_force_stats().n_contacts, ordinary.last_force_stats().n_contacts);
             EXPECT_EQ(windowed.last_force_stats().max_overlap, ordinary.last_force_stats().max_overlap);
             expect_identical(windowed.state(), ordinary.state());
-            EXPECT_EQ(windowed.neighbor_list().springs().size(), ordinary.neighbor_list().springs().size());
+            expect_same_springs(windowed, ordinary);
         }
     }
 }

@@ -63,7 +63,8 @@ public:
     /// the bed. 0 (the default): auto, wavefront_auto_depth from N = wavefront_min_disks on;
     /// 1: never. Results do not change.
     void set_wavefront_depth(std::size_t depth);
-    /// Windows run to the end and windows undone (a step in them needed a rebuild or blew up).
+    /// Windows run to the end and windows undone (a step in them might have needed a rebuild,
+    /// by the displacement bound, or blew up).
     [[nodiscard]] std::uint64_t wavefront_windows() const { return wavefront_windows_; }
     [[nodiscard]] std::uint64_t wavefront_rollbacks() const { return wavefront_rollbacks_; }
     static constexpr std::size_t wavefront_max_depth = 16;

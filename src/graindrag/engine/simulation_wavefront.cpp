@@ -109,7 +109,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
                     add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
                 const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
                                                               mu_b_g, dt, k > 0 || fused_first);
-                max_speed2[k] = std::max(max_speed2[k], v2);
+                if (!(v2 <= max_speed2[k])) max_speed2[k] = v2;  // a NaN wins, as in the kernel's max
             }
             if (b >= reach && b - reach < n_blocks) {
                 const std::size_t f = b - reach;
@@ -138,6 +138,8 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         // found again at the next evaluation.
         for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
         ++wavefront_rollbacks_;
+        // The ordinary steps that follow recompute what the window left in the blocks and the
+        // fixed grains' loads (spills, statistics) before reading it.
         wavefront_cooldown_ = depth;
         return 0;
     }
