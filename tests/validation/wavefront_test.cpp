@@ -97,6 +97,57 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
     }
 }
 
+// Windows undone and the run going on: with no margin in the guard, windows start right up to
+// a rebuild and are undone when one of their steps needed it; the ordinary steps that follow
+// (which find the springs' pairs again) and the later windows still give the ordinary run.
+TEST(Wavefront, UndoneWindowsLeaveTheOrdinaryTrajectory) {
+    const OneThread one_thread;
+    const State start = gas(true);
+    Simulation ordinary(model(), start);
+    ordinary.set_wavefront_depth(1);
+    ordinary.run(400);
+    Simulation windowed(model(), start);
+    windowed.set_wavefront_depth(4);
+    windowed.set_wavefront_guard(0.0);
+    // Compared after every window's worth of steps: a spring left behind by an undo would be
+    // cleared at the next rebuild.
+    Simulation ordinary_chunks(model(), start);
+    ordinary_chunks.set_wavefront_depth(1);
+    for (int chunk = 0; chunk < 100; ++chunk) {
+        windowed.run(4);
+        ordinary_chunks.run(4);
+        SCOPED_TRACE(fmt::format("after step {}", windowed.state().step));
+        ASSERT_NO_FATAL_FAILURE(expect_same_springs(windowed, ordinary_chunks));
+    }
+    EXPECT_GE(windowed.wavefront_rollbacks(), 3u) << "the test should undo windows";
+    EXPECT_GT(windowed.wavefront_windows(), 20u);
+    EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
+    expect_identical(windowed.state(), ordinary.state());
+    expect_same_springs(windowed, ordinary);
+    EXPECT_THROW(windowed.set_wavefront_guard(-1.0), graindrag::ConfigError);
+}
+
+// Spills from two blocks back: a long, narrow periodic bed whose strips hold ~1300 grains, so
+// that a block's pairs reach two blocks ahead (L = 2, as at N = 10⁶) and each kick adds the
+// spills of two source blocks, in block order.
+TEST(Wavefront, PairsReachingTwoBlocksAheadGiveTheOrdinaryTrajectory) {
+    const OneThread one_thread;
+    State start = build_packed_state(SystemParams{.n_grains = 8400, .aspect_ratio = 50.0, .periodic_y = true},
+                                     IntruderParams{.present = false},
+                                     PackingParams{.seed = 3, .velocity_spread = 0.02});
+    support::dilate(start, 1.01);
+    Simulation ordinary(model(), start);
+    ordinary.set_wavefront_depth(1);
+    ordinary.run(200);
+    Simulation windowed(model(), start);
+    windowed.set_wavefront_depth(3);
+    windowed.run(200);
+    EXPECT_EQ(windowed.wavefront_block_reach(), 2u);
+    EXPECT_GT(windowed.wavefront_windows(), 20u);
+    expect_identical(windowed.state(), ordinary.state());
+    expect_same_springs(windowed, ordinary);
+}
+
 // A blow-up inside a window: the window is undone and the run stops where the ordinary loop
 // stops, with the same state and forces and the same message.
 TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {

@@ -63,6 +63,13 @@ public:
     /// the bed. 0 (the default): auto, wavefront_auto_depth from N = wavefront_min_disks on;
     /// 1: never. Results do not change.
     void set_wavefront_depth(std::size_t depth);
+    /// The window's guard: it starts only when the displacement bound, grown for all its steps
+    /// at `speed_factor` × the last step's max |v| (default 2), stays clear of the skin. Below 1
+    /// windows are undone often (tests of the undo); above, they start less often near a rebuild.
+    void set_wavefront_guard(double speed_factor);
+    /// How many force blocks ahead of its own the pairs of a block reach (as of the last window;
+    /// diagnostics).
+    [[nodiscard]] std::size_t wavefront_block_reach() const { return wavefront_reach_; }
     /// Windows run to the end and windows undone (a step in them might have needed a rebuild,
     /// by the displacement bound, or blew up).
     [[nodiscard]] std::uint64_t wavefront_windows() const { return wavefront_windows_; }
@@ -114,6 +121,7 @@ private:
     // The wavefront (simulation_wavefront.cpp).
     std::size_t wavefront_depth_ = 0;
     std::size_t wavefront_cooldown_ = 0;     ///< ordinary steps to take before the next window
+    double wavefront_guard_ = 2.0;           ///< set_wavefront_guard
     std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach
     std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
     std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0;

@@ -28,6 +28,9 @@
 #include <array>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "graindrag/core/error.hpp"
 #include "graindrag/engine/integrator.hpp"
 #include "graindrag/engine/simulation.hpp"
 
@@ -61,6 +64,12 @@ void Simulation::set_wavefront_depth(std::size_t depth) {
     wavefront_depth_ = std::min(depth, wavefront_max_depth);
 }
 
+void Simulation::set_wavefront_guard(double speed_factor) {
+    if (!(speed_factor >= 0.0) || !std::isfinite(speed_factor))
+        throw ConfigError(fmt::format("wavefront guard {}: must be a finite factor >= 0", speed_factor));
+    wavefront_guard_ = speed_factor;
+}
+
 std::size_t Simulation::wavefront_depth() const {
     if (state_.intruder.present || team_size_for(state_.disks.size()) > 1) return 1;
     if (wavefront_depth_ > 0) return wavefront_depth_;
@@ -71,9 +80,11 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     Disks& d = state_.disks;
     const std::size_t depth = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
     if (depth < 2 || !std::isfinite(last_max_speed2_)) return 0;
-    // The guard: the bound grown at twice the last step's fastest disk for all W steps.
+    // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk for
+    // all W steps.
     double guard = displacement_bound_;
-    for (std::size_t k = 0; k < depth; ++k) guard = grown_displacement_bound(guard, 4.0 * last_max_speed2_);
+    const double guard_speed2 = wavefront_guard_ * wavefront_guard_ * last_max_speed2_;
+    for (std::size_t k = 0; k < depth; ++k) guard = grown_displacement_bound(guard, guard_speed2);
     if (list_.stale(guard * guard, d, state_.intruder)) return 0;
     // Right after a rebuild (or new springs) the ordinary step finds the springs' pairs first.
     if (forces_need_spring_search(d, list_, scratch_)) return 0;

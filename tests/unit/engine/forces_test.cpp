@@ -369,3 +369,33 @@ TEST(Forces, SparseScreeningForgetsTheSpringsOfOpenedContacts) {
     for (std::size_t k = 0; k < end_springs[0].size(); ++k)
         EXPECT_EQ(end_springs[0][k].spring, end_springs[1][k].spring) << k;
 }
+
+// add_block_spills (the wavefront's share of finish_forces) adds the spills of the source
+// blocks in block order, each list in its own order, to the disks of the range only: the same
+// additions as finish_forces, whose sums depend on the order here ((1 + 1e16) − 1e16 = 0, but
+// (−1e16 + 1e16) + 1 = 1).
+TEST(Forces, BlockSpillsAreAddedInBlockOrderLikeFinishForces) {
+    Disks disks;
+    for (int i = 0; i < 12; ++i) disks.add({static_cast<double>(i), 0.0}, 1.0, false);
+    ForceScratch scratch;
+    scratch.blocks.resize(3);
+    scratch.blocks[0].spilled = {{1.0, 0.0, 0.5, 9}, {3.0, 1.0, 1.0, 10}};
+    scratch.blocks[1].spilled = {{1e16, 2.0, 0.0, 9}, {5.0, 0.0, 0.0, 4}};
+    scratch.blocks[2].spilled = {{-1e16, 0.0, -0.25, 9}};
+    Disks by_blocks = disks;
+    add_block_spills(by_blocks, scratch, 0, 3, 8, 12);  // disks 8…11 only
+    const NeighborList list;
+    Intruder none;
+    none.present = false;
+    Disks finished = disks;
+    (void)finish_forces(finished, none, list, scratch);
+    for (std::uint32_t i = 8; i < 12; ++i) {
+        EXPECT_EQ(by_blocks.load[i].force, finished.load[i].force) << i;
+        EXPECT_EQ(by_blocks.load[i].torque, finished.load[i].torque) << i;
+    }
+    EXPECT_EQ(by_blocks.load[9].force.x, 0.0);  // (1 + 1e16) − 1e16, in block order
+    EXPECT_EQ(by_blocks.load[4].force.x, 0.0) << "disk 4 lies outside the range";
+    Disks reversed = disks;  // the blocks the other way round give another sum
+    for (std::size_t b = 3; b-- > 0;) add_block_spills(reversed, scratch, b, b + 1, 8, 12);
+    EXPECT_NE(reversed.load[9].force.x, by_blocks.load[9].force.x);
+}
