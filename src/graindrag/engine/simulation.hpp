@@ -75,7 +75,7 @@ public:
     [[nodiscard]] std::uint64_t wavefront_windows() const { return wavefront_windows_; }
     [[nodiscard]] std::uint64_t wavefront_rollbacks() const { return wavefront_rollbacks_; }
     static constexpr std::size_t wavefront_max_depth = 16;
-    static constexpr std::size_t wavefront_auto_depth = 4;
+    static constexpr std::size_t wavefront_auto_depth = 8;
     static constexpr std::size_t wavefront_min_disks = 65536;
 
 private:

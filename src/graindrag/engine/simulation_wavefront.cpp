@@ -11,9 +11,11 @@
 // the pairs of block b reach no further than block b + L (L, the reach, found after each
 // rebuild). Step k at block b needs the positions of step k in blocks b … b + L and, for its
 // kick, the forces of step k − 1 on block b complete: its own contacts (block b's pass) and the
-// spills from blocks b − L … b − 1. With the kick-drift front of step k at block t − kS and its
-// force front L blocks behind (S = L + 1), every step finds what it needs done and nothing it
-// reads changed by a later step. The arithmetic per disk is that of run()'s ordinary step: the
+// spills from blocks b − L … b − 1. At sweep t the steps go in order, step k kicking and
+// drifting block t − kL and then taking the forces of block t − kL − L: so step k − 1 has just
+// taken the forces of block t − kL, the last that step k's kick of that block waits for, and
+// step k + 1 kicks block t − kL − L only after step k's forces there. Every step finds what it
+// needs done and nothing it reads changed by a later step. The arithmetic per disk is that of run()'s ordinary step: the
 // same kick-drift per block range, the same contact law, the spills added in the same block
 // order; so the trajectory is the same, bit for bit (tested).
 //
@@ -95,7 +97,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         wavefront_reach_ = partner_block_reach(list_, ranges, d.n_mobile);
         wavefront_reach_build_ = list_.rebuild_count;
     }
-    const std::size_t reach = wavefront_reach_, lag = reach + 1;
+    const std::size_t reach = wavefront_reach_, lag = reach;  // blocks between the fronts
     // Fronts that do not overlap save nothing (the steps follow each other, block by block):
     // auto depth leaves such beds to the ordinary step; a depth set by hand runs them (tests).
     if (wavefront_depth_ == 0 && (depth - 1) * lag >= n_blocks) return 0;
@@ -107,10 +109,10 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     snapshot_.begin(d, list_);
     clear_fixed_forces(d);  // their spills are added once, by finish_forces after the window
     scratch_.first_block.clear();
-    // At sweep t, step k kicks and drifts block t − kS, then takes the forces of block t − kS − L.
+    // At sweep t, step k kicks and drifts block t − kL, then takes the forces of block t − kL − L.
     const std::size_t n_sweeps = n_blocks + reach + (depth - 1) * lag;
     for (std::size_t t = 0; t < n_sweeps; ++t) {
-        for (std::size_t k = 0; k < depth && k * lag <= t; ++k) {
+        for (std::size_t k = 0; k < depth && k * lag <= t; ++k) {  // the steps in order
             const std::size_t b = t - k * lag;
             if (b < n_blocks) {
                 const BlockRange& r = ranges[b];
