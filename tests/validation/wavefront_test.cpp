@@ -87,7 +87,8 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
             Simulation windowed(model(), start);
             windowed.set_wavefront_depth(depth);
             for (int chunk = 0; chunk < 4; ++chunk) windowed.run(100);  // windows cut at run()'s end
-            EXPECT_GT(windowed.wavefront_windows() * depth, 200u) << "most steps should run in windows";
+            EXPECT_GT(windowed.wavefront_window_steps(), 200u) << "most steps should run in windows";
+            EXPECT_LE(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth);
             EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
             EXPECT_EQ(windowed.last_force_stats().n_contacts, ordinary.last_force_stats().n_contacts);
             EXPECT_EQ(windowed.last_force_stats().max_overlap, ordinary.last_force_stats().max_overlap);

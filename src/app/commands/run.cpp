@@ -133,9 +133,10 @@ void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simu
     rec.manifest["memory_bytes_per_grain"] = static_cast<double>(sim.memory_bytes()) / n_disks;
     rec.manifest["contacts_per_grain"] =
         static_cast<double>(sim.last_force_stats().n_contacts) / n_disks;
-    // Wavefront windows run to the end in this invocation, and windows undone.
+    // Wavefront windows run to the end in this invocation, windows undone, steps taken in windows.
     rec.manifest["wavefront_windows"] = sim.wavefront_windows();
     rec.manifest["wavefront_rollbacks"] = sim.wavefront_rollbacks();
+    rec.manifest["wavefront_window_steps"] = sim.wavefront_window_steps();
     write_json(dir.manifest(), rec.manifest);
 }
 

@@ -74,6 +74,8 @@ public:
     /// by the displacement bound, or blew up).
     [[nodiscard]] std::uint64_t wavefront_windows() const { return wavefront_windows_; }
     [[nodiscard]] std::uint64_t wavefront_rollbacks() const { return wavefront_rollbacks_; }
+    /// Steps taken in the windows run to the end (the rest were ordinary steps).
+    [[nodiscard]] std::uint64_t wavefront_window_steps() const { return wavefront_window_steps_; }
     static constexpr std::size_t wavefront_max_depth = 16;
     static constexpr std::size_t wavefront_auto_depth = 8;
     static constexpr std::size_t wavefront_min_disks = 65536;
@@ -124,7 +126,7 @@ private:
     double wavefront_guard_ = 2.0;           ///< set_wavefront_guard
     std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach
     std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
-    std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0;
+    std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0, wavefront_window_steps_ = 0;
     WindowSnapshot snapshot_;
 };
 

@@ -80,14 +80,20 @@ std::size_t Simulation::wavefront_depth() const {
 
 std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {
     Disks& d = state_.disks;
-    const std::size_t depth = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
-    if (depth < 2 || !std::isfinite(last_max_speed2_)) return 0;
-    // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk for
-    // all W steps.
+    const std::size_t max_depth = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
+    if (max_depth < 2 || !std::isfinite(last_max_speed2_)) return 0;
+    // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk must
+    // stay clear of the skin for all the window's steps; near a rebuild the window is shortened
+    // to the steps for which it does.
+    std::size_t depth = 0;
     double guard = displacement_bound_;
     const double guard_speed2 = wavefront_guard_ * wavefront_guard_ * last_max_speed2_;
-    for (std::size_t k = 0; k < depth; ++k) guard = grown_displacement_bound(guard, guard_speed2);
-    if (list_.stale(guard * guard, d, state_.intruder)) return 0;
+    while (depth < max_depth) {
+        guard = grown_displacement_bound(guard, guard_speed2);
+        if (list_.stale(guard * guard, d, state_.intruder)) break;
+        ++depth;
+    }
+    if (depth < 2) return 0;
     // Right after a rebuild (or new springs) the ordinary step finds the springs' pairs first.
     if (forces_need_spring_search(d, list_, scratch_)) return 0;
     prepare_forces(d, list_, scratch_);
@@ -163,6 +169,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     displacement_bound_ = bound;
     last_max_speed2_ = max_speed2[depth - 1];
     ++wavefront_windows_;
+    wavefront_window_steps_ += depth;
     intruder_forces(params_, state_.box, d, state_.intruder, list_, scratch_);  // (none: resets)
     stats_ = finish_forces(d, state_.intruder, list_, scratch_);  // the last step's spills
     check_force_stats();
