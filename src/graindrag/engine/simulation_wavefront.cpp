@@ -21,8 +21,9 @@
 //
 // Why it may be undone. run() decides at every step from the step's max |v| whether the list
 // is still valid, before that step's forces; in the window the forces of early blocks come
-// before the kicks of late ones. The window therefore starts only when the displacement bound
-// grown at twice the last max |v| stays clear of the skin for W steps, saves what it changes
+// before the kicks of late ones. The window therefore takes only as many steps (at least 2) as
+// the displacement bound, grown at twice the last max |v|, stays clear of the skin for, saves
+// what it changes
 // (WindowSnapshot, range by range as the first front reaches it), and afterwards replays run()'s
 // decisions from the steps' max |v|: if a step would have needed a rebuild (or its forces blew
 // up) the window is undone and its steps are taken the ordinary way.
