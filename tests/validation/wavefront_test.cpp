@@ -2,6 +2,7 @@
 // The wavefront (several steps per pass over the bed) gives the ordinary time loop's trajectory.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
 #ifdef GRAINDRAG_OPENMP
@@ -58,6 +59,15 @@ void expect_same_springs(const Simulation& a, const Simulation& b) {
     EXPECT_EQ(differ, 0u) << "of " << sa.size() << " springs";
 }
 
+/// A simulation of `start` whose time loop takes windows of up to `depth` steps (1: none), run
+/// for `steps` steps in one call.
+std::unique_ptr<Simulation> run_with_depth(const State& start, std::size_t depth, std::uint64_t steps) {
+    auto sim = std::make_unique<Simulation>(model(), start);
+    sim->set_wavefront_depth(depth);
+    sim->run(steps);
+    return sim;
+}
+
 /// A bed without intruder: 8400 grains (4 force blocks), a gas of random velocities in room
 /// to move (rebuilds, sparse and dense blocks).
 State gas(bool periodic_y) {
@@ -77,9 +87,8 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
     for (const bool periodic_y : {true, false}) {
         const State start = gas(periodic_y);
         ASSERT_EQ(force_block_count(start.disks.n_mobile), 4u);
-        Simulation ordinary(model(), start);
-        ordinary.set_wavefront_depth(1);
-        ordinary.run(400);
+        const auto ordinary_run = run_with_depth(start, 1, 400);
+        const Simulation& ordinary = *ordinary_run;
         EXPECT_EQ(ordinary.wavefront_windows(), 0u);
         EXPECT_GT(ordinary.neighbor_list().rebuild_count, 3u) << "the test should cross rebuilds";
         for (const std::size_t depth : {2u, 3u, 4u, 8u}) {
@@ -104,9 +113,8 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
 TEST(Wavefront, UndoneWindowsLeaveTheOrdinaryTrajectory) {
     const OneThread one_thread;
     const State start = gas(true);
-    Simulation ordinary(model(), start);
-    ordinary.set_wavefront_depth(1);
-    ordinary.run(400);
+    const auto ordinary_run = run_with_depth(start, 1, 400);
+    const Simulation& ordinary = *ordinary_run;
     Simulation windowed(model(), start);
     windowed.set_wavefront_depth(4);
     windowed.set_wavefront_guard(0.0);
@@ -137,12 +145,10 @@ TEST(Wavefront, PairsReachingTwoBlocksAheadGiveTheOrdinaryTrajectory) {
                                      IntruderParams{.present = false},
                                      PackingParams{.seed = 3, .velocity_spread = 0.02});
     support::dilate(start, 1.01);
-    Simulation ordinary(model(), start);
-    ordinary.set_wavefront_depth(1);
-    ordinary.run(200);
-    Simulation windowed(model(), start);
-    windowed.set_wavefront_depth(3);
-    windowed.run(200);
+    const auto ordinary_run = run_with_depth(start, 1, 200);
+    const Simulation& ordinary = *ordinary_run;
+    const auto windowed_run = run_with_depth(start, 3, 200);
+    const Simulation& windowed = *windowed_run;
     EXPECT_EQ(windowed.wavefront_block_reach(), 2u);
     EXPECT_GT(windowed.wavefront_windows(), 20u);
     expect_identical(windowed.state(), ordinary.state());
