@@ -265,6 +265,10 @@ void fill_run(const Getter& g, RunConfig& c) {
     if (c.wavefront_steps > engine::Simulation::wavefront_max_depth)
         bad("run.wavefront_steps", fmt::format("{}", c.wavefront_steps),
             fmt::format("must be in [0, {}] (0 = auto, 1 = off)", engine::Simulation::wavefront_max_depth));
+    c.wavefront_passes = static_cast<std::size_t>(count(g, "run", "wavefront_passes", 0));
+    if (c.wavefront_passes > engine::Simulation::wavefront_max_passes)
+        bad("run.wavefront_passes", fmt::format("{}", c.wavefront_passes),
+            fmt::format("must be in [0, {}] (0 = auto)", engine::Simulation::wavefront_max_passes));
     c.engine.max_overlap = g.num("run", "max_overlap");
     if (!(c.engine.max_overlap > 0.0 && c.engine.max_overlap < 1.0))
         bad("run.max_overlap", fmt::format("{}", c.engine.max_overlap), "must be in (0, 1)");

@@ -53,6 +53,7 @@ struct RunConfig {
     bool init_renumber = true;  ///< loaded mobile grains in space-filling order
     int threads = 0;
     std::size_t wavefront_steps = 0;  ///< run.wavefront_steps (Simulation::set_wavefront_depth)
+    std::size_t wavefront_passes = 0;  ///< run.wavefront_passes (Simulation::set_wavefront_passes)
     std::string resolved_toml;  ///< every key with its final value, for the run directory
 };
 

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #ifdef GRAINDRAG_OPENMP
 #include <omp.h>
@@ -59,11 +60,13 @@ void expect_same_springs(const Simulation& a, const Simulation& b) {
     EXPECT_EQ(differ, 0u) << "of " << sa.size() << " springs";
 }
 
-/// A simulation of `start` whose time loop takes windows of up to `depth` steps (1: none), run
-/// for `steps` steps in one call.
-std::unique_ptr<Simulation> run_with_depth(const State& start, std::size_t depth, std::uint64_t steps) {
+/// A simulation of `start` whose time loop takes passes of up to `depth` steps (1: none) in
+/// windows of up to `passes` × `depth` steps, run for `steps` steps in one call.
+std::unique_ptr<Simulation> run_with_depth(const State& start, std::size_t depth, std::uint64_t steps,
+                                           std::size_t passes = 1) {
     auto sim = std::make_unique<Simulation>(model(), start);
     sim->set_wavefront_depth(depth);
+    sim->set_wavefront_passes(passes);
     sim->run(steps);
     return sim;
 }
@@ -79,9 +82,10 @@ State gas(bool periodic_y) {
 }
 }  // namespace
 
-// Windows of 2, 3, 4 and 8 steps give the ordinary loop's trajectory over many rebuilds, in a
-// fully periodic bed (folded numbering, spills across the y boundary) and between bumpy walls
-// with basal friction (spills to the fixed wall grains, whose loads are compared too).
+// Passes of 2, 3, 4 and 8 steps, one or several to a window, give the ordinary loop's
+// trajectory over many rebuilds, in a fully periodic bed (folded numbering, spills across the
+// y boundary) and between bumpy walls with basal friction (spills to the fixed wall grains,
+// whose loads are compared too).
 TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
     const OneThread one_thread;
     for (const bool periodic_y : {true, false}) {
@@ -91,13 +95,20 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
         const Simulation& ordinary = *ordinary_run;
         EXPECT_EQ(ordinary.wavefront_windows(), 0u);
         EXPECT_GT(ordinary.neighbor_list().rebuild_count, 3u) << "the test should cross rebuilds";
-        for (const std::size_t depth : {2u, 3u, 4u, 8u}) {
-            SCOPED_TRACE(fmt::format("periodic_y = {}, depth {}", periodic_y, depth));
+        std::uint64_t windows_of_one_pass = 0;
+        for (const auto& [depth, passes] : {std::pair<std::size_t, std::size_t>{2, 1}, {3, 1}, {4, 1}, {8, 1},
+                                           {2, 4}, {3, 8}, {8, 8}}) {
+            SCOPED_TRACE(fmt::format("periodic_y = {}, depth {}, passes {}", periodic_y, depth, passes));
             Simulation windowed(model(), start);
             windowed.set_wavefront_depth(depth);
+            windowed.set_wavefront_passes(passes);
             for (int chunk = 0; chunk < 4; ++chunk) windowed.run(100);  // windows cut at run()'s end
             EXPECT_GT(windowed.wavefront_window_steps(), 200u) << "most steps should run in windows";
-            EXPECT_LE(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth);
+            EXPECT_LE(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth * passes);
+            if (depth == 8 && passes == 1) windows_of_one_pass = windowed.wavefront_windows();
+            if (depth == 8 && passes == 8) {  // the guard lets later passes go on: fewer, longer windows
+                EXPECT_LT(2 * windowed.wavefront_windows(), windows_of_one_pass);
+            }
             EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
             EXPECT_EQ(windowed.last_force_stats().n_contacts, ordinary.last_force_stats().n_contacts);
             EXPECT_EQ(windowed.last_force_stats().max_overlap, ordinary.last_force_stats().max_overlap);
@@ -108,32 +119,43 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
 }
 
 // Windows undone and the run going on: with no margin in the guard, windows start right up to
-// a rebuild and are undone when one of their steps needed it; the ordinary steps that follow
-// (which find the springs' pairs again) and the later windows still give the ordinary run.
+// a rebuild and are undone when one of their steps needed it, in their first pass or (with
+// several passes) in a later one; the ordinary steps that follow (which find the springs' pairs
+// again) and the later windows still give the ordinary run.
 TEST(Wavefront, UndoneWindowsLeaveTheOrdinaryTrajectory) {
     const OneThread one_thread;
     const State start = gas(true);
     const auto ordinary_run = run_with_depth(start, 1, 400);
     const Simulation& ordinary = *ordinary_run;
-    Simulation windowed(model(), start);
-    windowed.set_wavefront_depth(4);
-    windowed.set_wavefront_guard(0.0);
-    // Compared after every window's worth of steps: a spring left behind by an undo would be
-    // cleared at the next rebuild.
-    Simulation ordinary_chunks(model(), start);
-    ordinary_chunks.set_wavefront_depth(1);
-    for (int chunk = 0; chunk < 100; ++chunk) {
-        windowed.run(4);
-        ordinary_chunks.run(4);
-        SCOPED_TRACE(fmt::format("after step {}", windowed.state().step));
-        ASSERT_NO_FATAL_FAILURE(expect_same_springs(windowed, ordinary_chunks));
+    for (const std::size_t passes : {1u, 4u}) {
+        SCOPED_TRACE(fmt::format("passes {}", passes));
+        Simulation windowed(model(), start);
+        windowed.set_wavefront_depth(4);
+        windowed.set_wavefront_passes(passes);
+        windowed.set_wavefront_guard(0.0);
+        // Compared after every window's worth of steps: a spring left behind by an undo would be
+        // cleared at the next rebuild.
+        Simulation ordinary_chunks(model(), start);
+        ordinary_chunks.set_wavefront_depth(1);
+        const std::uint64_t chunk_steps = 4 * passes;
+        for (std::uint64_t done = 0; done < 400; done += chunk_steps) {
+            windowed.run(chunk_steps);
+            ordinary_chunks.run(chunk_steps);
+            SCOPED_TRACE(fmt::format("after step {}", windowed.state().step));
+            ASSERT_NO_FATAL_FAILURE(expect_same_springs(windowed, ordinary_chunks));
+        }
+        EXPECT_GE(windowed.wavefront_rollbacks(), 3u) << "the test should undo windows";
+        EXPECT_GT(windowed.wavefront_windows(), 80u / passes);
+        if (passes > 1) {
+            EXPECT_GT(windowed.wavefront_window_steps(), 4 * windowed.wavefront_windows()) << "windows of several passes";
+        }
+        EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
+        expect_identical(windowed.state(), ordinary.state());
+        expect_same_springs(windowed, ordinary);
     }
-    EXPECT_GE(windowed.wavefront_rollbacks(), 3u) << "the test should undo windows";
-    EXPECT_GT(windowed.wavefront_windows(), 20u);
-    EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
-    expect_identical(windowed.state(), ordinary.state());
-    expect_same_springs(windowed, ordinary);
-    EXPECT_THROW(windowed.set_wavefront_guard(-1.0), graindrag::ConfigError);
+    Simulation sim(model(), start);
+    EXPECT_THROW(sim.set_wavefront_guard(-1.0), graindrag::ConfigError);
+    EXPECT_THROW(sim.set_wavefront_passes(Simulation::wavefront_max_passes + 1), graindrag::ConfigError);
 }
 
 // Spills from two blocks back: a long, narrow periodic bed whose strips hold ~1300 grains, so
@@ -166,12 +188,13 @@ TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
     strict.max_overlap = largest * (1.0 - 1e-9);
     std::vector<State> stopped;
     std::vector<std::string> messages;
-    for (const std::size_t depth : {1u, 4u}) {
+    for (const auto& [depth, passes] : {std::pair<std::size_t, std::size_t>{1, 1}, {4, 1}, {4, 8}}) {
         Simulation sim(strict, start);
         sim.set_wavefront_depth(depth);
+        sim.set_wavefront_passes(passes);
         try {
             sim.run(200);
-            ADD_FAILURE() << "depth " << depth << ": no blow-up reported";
+            ADD_FAILURE() << "depth " << depth << ", passes " << passes << ": no blow-up reported";
         } catch (const graindrag::SimulationError& e) {
             messages.emplace_back(e.what());
         }
@@ -181,9 +204,11 @@ TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
         }
         stopped.push_back(sim.state());
     }
-    ASSERT_EQ(messages.size(), 2u);
-    EXPECT_EQ(messages[0], messages[1]);
-    expect_identical(stopped[0], stopped[1]);
+    ASSERT_EQ(messages.size(), 3u);
+    for (std::size_t k = 1; k < 3; ++k) {
+        EXPECT_EQ(messages[0], messages[k]);
+        expect_identical(stopped[0], stopped[k]);
+    }
 }
 
 // The depth by hand and automatic: on for large beds without intruder, off with one.

@@ -137,6 +137,7 @@ void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simu
     rec.manifest["wavefront_windows"] = sim.wavefront_windows();
     rec.manifest["wavefront_rollbacks"] = sim.wavefront_rollbacks();
     rec.manifest["wavefront_window_steps"] = sim.wavefront_window_steps();
+    rec.manifest["wavefront_block_reach"] = sim.wavefront_block_reach();  // L of the last window (0: none)
     write_json(dir.manifest(), rec.manifest);
 }
 
@@ -199,6 +200,7 @@ int run_command(const RunOptions& opt) {
     }
     engine::Simulation sim(cfg.engine, std::move(state));
     sim.set_wavefront_depth(cfg.wavefront_steps);
+    sim.set_wavefront_passes(cfg.wavefront_passes);
     if (sim.state().step > cfg.steps)
         throw ConfigError(fmt::format("time.steps = {}: the checkpoint is already at step {}", cfg.steps, sim.state().step));
     std::optional<FieldSampler> fields;  // coarse-grained fields, [fields] enabled

@@ -58,11 +58,16 @@ public:
     /// benchmarks): thread t takes [first_block[t], first_block[t + 1]). Results do not change.
     void pin_team_split(std::vector<std::size_t> first_block);
 
-    /// Most steps of one wavefront window (temporal blocking, simulation_wavefront.cpp): on one
+    /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): on one
     /// thread, in a bed without intruder, run() advances up to this many steps in one pass over
     /// the bed. 0 (the default): auto, wavefront_auto_depth from N = wavefront_min_disks on;
     /// 1: never. Results do not change.
     void set_wavefront_depth(std::size_t depth);
+    /// Most steps of one wavefront window, in passes of the depth: a window of up to
+    /// passes × depth steps is saved once, at its start, and kept or undone once, at its end
+    /// (each pass after the first runs as far as the guard then allows). 0 … wavefront_max_passes;
+    /// 0 (the default): wavefront_auto_passes. Results do not change.
+    void set_wavefront_passes(std::size_t passes);
     /// The window's guard: it starts only when the displacement bound, grown for all its steps
     /// at `speed_factor` × the last step's max |v| (default 2), stays clear of the skin. Below 1
     /// windows are undone often (tests of the undo); above, they start less often near a rebuild.
@@ -78,15 +83,20 @@ public:
     [[nodiscard]] std::uint64_t wavefront_window_steps() const { return wavefront_window_steps_; }
     static constexpr std::size_t wavefront_max_depth = 16;
     static constexpr std::size_t wavefront_auto_depth = 8;
+    static constexpr std::size_t wavefront_max_passes = 16;
+    static constexpr std::size_t wavefront_auto_passes = 8;
     static constexpr std::size_t wavefront_min_disks = 65536;
 
 private:
     /// Steps [0, max_steps) of run() on a team of threads; returns how many it completed.
     std::uint64_t run_team_steps(std::uint64_t max_steps, bool fused_first);
-    /// Up to max_steps steps of run() as one wavefront window; 0 where it does not apply or the
-    /// window was undone (the caller then takes a step the ordinary way).
+    /// Up to max_steps steps of run() as one wavefront window (one or more passes); 0 where it
+    /// does not apply or the window was undone (the caller then takes a step the ordinary way).
     std::uint64_t run_wavefront_steps(std::uint64_t max_steps, bool fused_first);
-    /// The wavefront depth to use now (1: off).
+    /// How many steps (at most `most`) the wavefront's guard lets a pass take from the
+    /// displacement bound `bound` and the last step's max |v|² `speed2`.
+    [[nodiscard]] std::size_t wavefront_guarded_steps(double bound, double speed2, std::size_t most) const;
+    /// The wavefront depth (steps per pass) to use now (1: off).
     [[nodiscard]] std::size_t wavefront_depth() const;
     /// Build the neighbour list at the current positions (and reset the displacement bound).
     void rebuild_list();
@@ -122,6 +132,7 @@ private:
     std::vector<double> kick_drift_ticks_;
     // The wavefront (simulation_wavefront.cpp).
     std::size_t wavefront_depth_ = 0;
+    std::size_t wavefront_passes_ = wavefront_auto_passes;  ///< set_wavefront_passes
     std::size_t wavefront_cooldown_ = 0;     ///< ordinary steps to take before the next window
     double wavefront_guard_ = 2.0;           ///< set_wavefront_guard
     std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach

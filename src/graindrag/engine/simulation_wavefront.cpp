@@ -67,6 +67,12 @@ void Simulation::set_wavefront_depth(std::size_t depth) {
     wavefront_depth_ = std::min(depth, wavefront_max_depth);
 }
 
+void Simulation::set_wavefront_passes(std::size_t passes) {
+    if (passes > wavefront_max_passes)
+        throw ConfigError(fmt::format("wavefront passes {}: must be 0 … {} (0 = auto)", passes, wavefront_max_passes));
+    wavefront_passes_ = passes == 0 ? wavefront_auto_passes : passes;
+}
+
 void Simulation::set_wavefront_guard(double speed_factor) {
     if (!(speed_factor >= 0.0) || !std::isfinite(speed_factor))
         throw ConfigError(fmt::format("wavefront guard {}: must be a finite factor >= 0", speed_factor));
@@ -79,22 +85,28 @@ std::size_t Simulation::wavefront_depth() const {
     return state_.disks.n_mobile >= wavefront_min_disks ? wavefront_auto_depth : 1;
 }
 
+std::size_t Simulation::wavefront_guarded_steps(double bound, double speed2, std::size_t most) const {
+    const double guard_speed2 = wavefront_guard_ * wavefront_guard_ * speed2;
+    std::size_t steps = 0;
+    while (steps < most) {
+        bound = grown_displacement_bound(bound, guard_speed2);
+        if (list_.stale(bound * bound, state_.disks, state_.intruder)) break;
+        ++steps;
+    }
+    return steps;
+}
+
 std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {
     Disks& d = state_.disks;
-    const std::size_t max_depth = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
-    if (max_depth < 2 || !std::isfinite(last_max_speed2_)) return 0;
+    const std::size_t fronts = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
+    if (fronts < 2 || !std::isfinite(last_max_speed2_)) return 0;
+    const std::size_t max_depth =
+        static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, fronts * wavefront_passes_));
     // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk must
-    // stay clear of the skin for all the window's steps; near a rebuild the window is shortened
-    // to the steps for which it does.
-    std::size_t depth = 0;
-    double guard = displacement_bound_;
-    const double guard_speed2 = wavefront_guard_ * wavefront_guard_ * last_max_speed2_;
-    while (depth < max_depth) {
-        guard = grown_displacement_bound(guard, guard_speed2);
-        if (list_.stale(guard * guard, d, state_.intruder)) break;
-        ++depth;
-    }
-    if (depth < 2) return 0;
+    // stay clear of the skin for all the pass's steps; near a rebuild the pass is shortened to
+    // the steps for which it does.
+    std::size_t steps = wavefront_guarded_steps(displacement_bound_, last_max_speed2_, fronts);
+    if (steps < 2) return 0;
     // Right after a rebuild (or new springs) the ordinary step finds the springs' pairs first.
     if (forces_need_spring_search(d, list_, scratch_)) return 0;
     prepare_forces(d, list_, scratch_);
@@ -107,51 +119,64 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     const std::size_t reach = wavefront_reach_, lag = reach;  // blocks between the fronts
     // Fronts that do not overlap save nothing (the steps follow each other, block by block):
     // auto depth leaves such beds to the ordinary step; a depth set by hand runs them (tests).
-    if (wavefront_depth_ == 0 && (depth - 1) * lag >= n_blocks) return 0;
+    if (wavefront_depth_ == 0 && (steps - 1) * lag >= n_blocks) return 0;
 
     const double dt = params_.dt, h = 0.5 * dt;
     const double mu_b_g = params_.basal_mu * params_.gravity;
-    std::array<double, wavefront_max_depth> max_speed2{};
-    std::array<bool, wavefront_max_depth> blow_up{};
+    std::array<double, wavefront_max_depth * wavefront_max_passes> max_speed2{};
+    std::array<bool, wavefront_max_depth * wavefront_max_passes> blow_up{};
     snapshot_.begin(d, list_);
     clear_fixed_forces(d);  // their spills are added once, by finish_forces after the window
     scratch_.first_block.clear();
-    // At sweep t, step k kicks and drifts block t − kL, then takes the forces of block t − kL − L.
-    const std::size_t n_sweeps = n_blocks + reach + (depth - 1) * lag;
-    for (std::size_t t = 0; t < n_sweeps; ++t) {
-        for (std::size_t k = 0; k < depth && k * lag <= t; ++k) {  // the steps in order
-            const std::size_t b = t - k * lag;
-            if (b < n_blocks) {
-                const BlockRange& r = ranges[b];
-                if (k == 0)
-                    snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
-                else
-                    add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
-                const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
-                                                              mu_b_g, dt, k > 0 || fused_first);
-                if (!(v2 <= max_speed2[k])) max_speed2[k] = v2;  // a NaN wins, as in the kernel's max
-            }
-            if (b >= reach && b - reach < n_blocks) {
-                const std::size_t f = b - reach;
-                if (k == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
-                // The first front finds the disks ahead and the springs in memory, as an
-                // ordinary step does; the later ones find them in the cache, where the
-                // prefetches only cost instructions.
-                disk_forces_of_block(params_, state_.box, d, list_, scratch_, f,
-                                     k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
-                blow_up[k] = blow_up[k] || scratch_.blocks[f].max_overlap > params_.max_overlap;
-            }
-        }
-    }
-    snapshot_.finish();
-    // run()'s decisions, step by step, from the steps' max |v|: the list must have stayed valid
-    // (without the exact displacement, which the window did not take) and no step blown up.
+    // The window's steps in passes of up to `fronts` steps; the state at the window's start is
+    // saved by its first step. In a pass, at sweep t, step k kicks and drifts block t − kL, then
+    // takes the forces of block t − kL − L. A pass's first step finds the spills of the step
+    // before complete (the previous pass has ended), as its later steps find theirs. After each
+    // pass, run()'s decisions for its steps, from their max |v|: the list must have stayed
+    // valid (by the bound, without the exact displacement, which the window did not take) and
+    // no step blown up, else the window is undone; then the guard, from the bound reached and
+    // the last step's max |v|, sets the next pass's steps (none: the window ends).
     double bound = displacement_bound_;
     bool undo = false;
-    for (std::size_t k = 0; k < depth && !undo; ++k) {
-        bound = grown_displacement_bound(bound, max_speed2[k]);
-        undo = list_.stale(bound * bound, d, state_.intruder) || blow_up[k];
+    std::size_t depth = 0;  // the window's steps so far
+    while (steps > 0) {
+        const std::size_t first = depth;
+        const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
+        for (std::size_t t = 0; t < n_sweeps; ++t) {
+            for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {  // the steps in order
+                const std::size_t step = first + k;                   // in the window
+                const std::size_t b = t - k * lag;
+                if (b < n_blocks) {
+                    const BlockRange& r = ranges[b];
+                    if (step == 0)
+                        snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
+                    else
+                        add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
+                    const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
+                                                                  mu_b_g, dt, step > 0 || fused_first);
+                    if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;  // a NaN wins, as in the kernel's max
+                }
+                if (b >= reach && b - reach < n_blocks) {
+                    const std::size_t f = b - reach;
+                    if (step == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
+                    // A pass's first front finds the disks ahead and the springs in memory, as
+                    // an ordinary step does; the later ones find them in the cache, where the
+                    // prefetches only cost instructions.
+                    disk_forces_of_block(params_, state_.box, d, list_, scratch_, f,
+                                         k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
+                    blow_up[step] = blow_up[step] || scratch_.blocks[f].max_overlap > params_.max_overlap;
+                }
+            }
+        }
+        depth += steps;
+        for (std::size_t step = first; step < depth && !undo; ++step) {
+            bound = grown_displacement_bound(bound, max_speed2[step]);
+            undo = list_.stale(bound * bound, d, state_.intruder) || blow_up[step];
+        }
+        if (undo) break;
+        steps = wavefront_guarded_steps(bound, max_speed2[depth - 1], std::min(fronts, max_depth - depth));
     }
+    snapshot_.finish();
     if (undo) {
         snapshot_.restore(d, list_);
         // The blocks' lists of the pairs holding a spring describe the last step of the window:

@@ -153,23 +153,42 @@ State build_packed_state(const SystemParams& system, const IntruderParams& intru
 std::vector<std::size_t> space_filling_order(const geometry::Box& box, const std::vector<Vec2>& positions) {
     std::vector<std::size_t> order(positions.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    constexpr double strip_width = 2.0;  // [d]
+    constexpr double strip_width = 2.0;  // [d], also the width of the cells along x below
     const auto n_strips = static_cast<long>(std::ceil(box.length_y / strip_width));
-    // Periodic in y, the strips are visited folded, 0, S−1, 1, S−2, …: every strip then lies
-    // within two places of both its neighbours, the bottom one's across the boundary included,
-    // so a disk's partners lie within about three strips of it in the numbering (in plain
-    // order those of the first strip would lie in the last, a whole bed ahead).
-    const auto key = [&](std::size_t i) {
-        const auto strip = static_cast<long>(std::floor((positions[i].y + 0.5 * box.length_y) / strip_width));
-        if (!box.periodic_y) return strip;
-        const long s = std::clamp<long>(strip, 0, n_strips - 1);  // (y = L_y/2 after rounding)
-        return std::min(2 * s, 2 * (n_strips - s) - 1);
+    const auto n_cells = static_cast<long>(std::ceil(box.length_x / strip_width));
+    // Folded place of interval k of n: 0, n−1, 1, n−2, … at places 0, 1, 2, 3, …, so that both
+    // neighbours of every interval, across the periodic boundary included, lie within two places.
+    const auto folded = [](long k, long n) {
+        k = std::clamp<long>(k, 0, n - 1);  // (a coordinate at +L/2 after rounding)
+        return std::min(2 * k, 2 * (n - k) - 1);
+    };
+    const auto strip_of = [&](std::size_t i) {
+        return static_cast<long>(std::floor((positions[i].y + 0.5 * box.length_y) / strip_width));
+    };
+    if (!box.periodic_y) {
+        // Between walls: strips from the bottom up, x ascending and descending in turn.
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            const long sa = strip_of(a), sb = strip_of(b);
+            if (sa != sb) return sa < sb;
+            return sa % 2 != 0 ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
+        });
+        return order;
+    }
+    // Periodic in y (and x), both directions are folded: the strips are visited 0, S−1, 1, S−2, …
+    // and, within every strip in the same way, the cells of 2 d along x 0, C−1, 1, C−2, …. A
+    // disk's partners then lie within about two strips of it in the numbering, those across
+    // either periodic boundary included; in plain order those of the first strip would lie in
+    // the last, a whole bed ahead, and with the strips folded but x in plain order those across
+    // the x boundary a strip further (the reach of the wavefront windows, simulation_wavefront.cpp).
+    const auto cell_of = [&](std::size_t i) {
+        return folded(static_cast<long>(std::floor((positions[i].x + 0.5 * box.length_x) / strip_width)), n_cells);
     };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const long sa = key(a), sb = key(b);
+        const long sa = folded(strip_of(a), n_strips), sb = folded(strip_of(b), n_strips);
         if (sa != sb) return sa < sb;
-        const bool reverse = sa % 2 != 0;
-        return reverse ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
+        const long ca = cell_of(a), cb = cell_of(b);
+        if (ca != cb) return ca < cb;
+        return ca % 2 != 0 ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
     });
     return order;
 }

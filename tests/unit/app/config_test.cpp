@@ -71,4 +71,8 @@ TEST(Config, ErrorsNameKeyValueRangeAndOrigin) {
     EXPECT_NE(w.find("run.wavefront_steps = 17"), std::string::npos) << w;
     EXPECT_NE(w.find("[0, 16]"), std::string::npos) << w;
     EXPECT_EQ(load_config(std::nullopt, {"run.wavefront_steps=16"}).wavefront_steps, 16u);
+    const auto p = error_of(std::nullopt, {"run.wavefront_passes=17"});
+    EXPECT_NE(p.find("run.wavefront_passes = 17"), std::string::npos) << p;
+    EXPECT_NE(p.find("[0, 16]"), std::string::npos) << p;
+    EXPECT_EQ(load_config(std::nullopt, {"run.wavefront_passes=3"}).wavefront_passes, 3u);
 }

@@ -94,21 +94,45 @@ TEST(LoadedState, SpaceFillingOrderWalksStripsInAlternatingDirections) {
     EXPECT_EQ(space_filling_order(box, positions), (std::vector<std::size_t>{1, 2, 4, 5, 0, 3}));
 }
 
-// Periodic in y the strips are visited folded, 0, S−1, 1, S−2, …, alternating direction in the
-// order of the visit: the bottom strip's neighbour across the boundary comes next, and no two
-// neighbouring strips lie more than two places apart.
+// Periodic in y the strips are visited folded, 0, S−1, 1, S−2, …, and so are the cells of 2 d
+// along x within each strip, all strips walked the same way: the bottom strip's neighbour
+// across the y boundary comes next, no two neighbouring strips lie more than two places apart,
+// and a strip's two ends (neighbours across the x boundary) come first.
 TEST(LoadedState, SpaceFillingOrderFoldsTheStripsOfAPeriodicBox) {
-    const geometry::Box box{20.0, 10.0, true};  // five strips of 2 d from y = -5
-    // Two grains per strip s = 0…4, at x = ±1 (the first of each pair at −1).
+    const geometry::Box box{20.0, 10.0, true};  // five strips of 2 d from y = -5, ten cells from x = -10
+    // Three grains per strip s = 0…4, at x = -1, 9 and -9 (cells 4, 9 and 0: places 8, 1 and 0).
     std::vector<Vec2> positions;
     for (int s = 0; s < 5; ++s)
-        for (const double x : {-1.0, 1.0}) positions.push_back({x, -5.0 + 2.0 * s + 1.0});
-    // Visit 0, 4, 1, 3, 2: ascending x in strips 0, 1, 2 (places 0, 2, 4), descending in 4, 3.
-    EXPECT_EQ(space_filling_order(box, positions),
-              (std::vector<std::size_t>{0, 1, 9, 8, 2, 3, 7, 6, 4, 5}));
-    std::vector<double> place_of_strip(5);
+        for (const double x : {-1.0, 9.0, -9.0}) positions.push_back({x, -5.0 + 2.0 * s + 1.0});
+    // Strips visited 0, 4, 1, 3, 2; within each, x = -9, 9, -1.
     const auto order = space_filling_order(box, positions);
-    for (std::size_t k = 0; k < order.size(); ++k) place_of_strip[order[k] / 2] = static_cast<double>(k / 2);
+    EXPECT_EQ(order, (std::vector<std::size_t>{2, 1, 0, 14, 13, 12, 5, 4, 3, 11, 10, 9, 8, 7, 6}));
+    std::vector<double> place_of_strip(5);
+    for (std::size_t k = 0; k < order.size(); ++k) place_of_strip[order[k] / 3] = static_cast<double>(k / 3);
     for (int s = 0; s < 5; ++s)
         EXPECT_LE(std::abs(place_of_strip[s] - place_of_strip[(s + 1) % 5]), 2.0) << "strips " << s << ", " << s + 1;
+}
+
+// The reach of the folded numbering in a periodic box of random grains at a bed's density: the
+// partners of every grain (centres within 1.7 d, the largest pair and the skin), across both
+// boundaries included, lie within about two strips' worth of grains of it in the numbering,
+// the bound the wavefront's reach rests on (with x in plain order the pairs across the x
+// boundary lie three strips apart).
+TEST(LoadedState, FoldedNumberingKeepsPartnersWithinTwoStrips) {
+    const geometry::Box box{80.0, 60.0, true};
+    Rng rng(5);
+    std::vector<Vec2> positions(4000);  // 0.83 grains per d², 133 per strip of 2 d
+    for (Vec2& p : positions) p = {box.length_x * (rng.uniform() - 0.5), box.length_y * (rng.uniform() - 0.5)};
+    const auto order = space_filling_order(box, positions);
+    std::vector<long> rank(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<long>(k);
+    long reach = 0;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        for (std::size_t j = i + 1; j < positions.size(); ++j) {
+            const Vec2 r = box.minimum_image(positions[i], positions[j]);
+            if (r.x * r.x + r.y * r.y < 1.7 * 1.7) reach = std::max(reach, std::abs(rank[i] - rank[j]));
+        }
+    const double per_strip = static_cast<double>(positions.size()) / (box.length_y / 2.0);
+    EXPECT_LT(static_cast<double>(reach), 2.5 * per_strip);  // 2.34 here
+    EXPECT_GT(static_cast<double>(reach), 1.7 * per_strip);  // the neighbouring strip two places on
 }
