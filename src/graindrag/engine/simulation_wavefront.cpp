@@ -3,8 +3,8 @@
 //
 // Beyond the last-level cache a step costs what it moves through memory (docs/performance.md,
 // session 11): about 370 bytes per grain, twice over the disks (kick-drift, then forces). The
-// wavefront runs a window of W steps as W fronts that sweep the force blocks together, each a
-// few blocks behind the one before, so that a block's data come from memory once per window and
+// wavefront runs a pass of W steps as W fronts that sweep the force blocks together, each a
+// few blocks behind the one before, so that a block's data come from memory once per pass and
 // are reused by the W steps while they are still in the cache.
 //
 // Why the order is allowed. The list is half (i < j) and numbered in space-filling strips, so
@@ -15,18 +15,18 @@
 // drifting block t − kL and then taking the forces of block t − kL − L: so step k − 1 has just
 // taken the forces of block t − kL, the last that step k's kick of that block waits for, and
 // step k + 1 kicks block t − kL − L only after step k's forces there. Every step finds what it
-// needs done and nothing it reads changed by a later step. The arithmetic per disk is that of run()'s ordinary step: the
-// same kick-drift per block range, the same contact law, the spills added in the same block
-// order; so the trajectory is the same, bit for bit (tested).
+// needs done and nothing it reads changed by a later step. The arithmetic per disk is that of
+// run()'s ordinary step: the same kick-drift per block range, the same contact law, the spills
+// added in the same block order; so the trajectory is the same, bit for bit (tested).
 //
 // Why it may be undone. run() decides at every step from the step's max |v| whether the list
-// is still valid, before that step's forces; in the window the forces of early blocks come
-// before the kicks of late ones. The window therefore takes only as many steps (at least 2) as
-// the displacement bound, grown at twice the last max |v|, stays clear of the skin for, saves
-// what it changes
-// (WindowSnapshot, range by range as the first front reaches it), and afterwards replays run()'s
-// decisions from the steps' max |v|: if a step would have needed a rebuild (or its forces blew
-// up) the window is undone and its steps are taken the ordinary way.
+// is still valid, before that step's forces; in a pass the forces of early blocks come before
+// the kicks of late ones. A window of one or more passes therefore saves what it changes
+// (WindowSnapshot, range by range as its first step reaches it); each pass takes only as many
+// steps as the displacement bound, grown at twice the last max |v|, stays clear of the skin
+// for, and afterwards replays run()'s decisions from its steps' max |v|: if a step would have
+// needed a rebuild (or its forces blew up) the window is undone and its steps are taken the
+// ordinary way. The snapshot costs a stream to memory; several passes share one.
 #include <algorithm>
 #include <array>
 #include <cmath>
