@@ -105,6 +105,9 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
             for (int chunk = 0; chunk < 4; ++chunk) windowed.run(100);  // windows cut at run()'s end
             EXPECT_GT(windowed.wavefront_window_steps(), 200u) << "most steps should run in windows";
             EXPECT_LE(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth * passes);
+            if (passes > 1) {  // windows of more than one pass
+                EXPECT_GT(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth);
+            }
             if (depth == 8 && passes == 1) windows_of_one_pass = windowed.wavefront_windows();
             if (depth == 8 && passes == 8) {  // the guard lets later passes go on: fewer, longer windows
                 EXPECT_LT(2 * windowed.wavefront_windows(), windows_of_one_pass);
@@ -114,6 +117,20 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
             EXPECT_EQ(windowed.last_force_stats().max_overlap, ordinary.last_force_stats().max_overlap);
             expect_identical(windowed.state(), ordinary.state());
             expect_same_springs(windowed, ordinary);
+            // Then on, in runs of `depth` steps, to the end of one that a window took whole: the
+            // loads (the wall grains' too) are then those the window left, not an ordinary step's.
+            std::uint64_t extra = 0;
+            bool last_in_window = false;
+            while (!last_in_window && extra < 20 * depth) {
+                const std::uint64_t before = windowed.wavefront_window_steps();
+                windowed.run(depth);
+                extra += depth;
+                last_in_window = windowed.wavefront_window_steps() == before + depth;
+            }
+            ASSERT_TRUE(last_in_window) << "no run of " << depth << " steps taken by one window";
+            const auto ordinary_on = run_with_depth(start, 1, 400 + extra);
+            expect_identical(windowed.state(), ordinary_on->state());
+            expect_same_springs(windowed, *ordinary_on);
         }
     }
 }
@@ -148,6 +165,8 @@ TEST(Wavefront, UndoneWindowsLeaveTheOrdinaryTrajectory) {
         EXPECT_GT(windowed.wavefront_windows(), 80u / passes);
         if (passes > 1) {
             EXPECT_GT(windowed.wavefront_window_steps(), 4 * windowed.wavefront_windows()) << "windows of several passes";
+            // More undone steps than first passes hold: some window was undone after a later pass.
+            EXPECT_GT(windowed.wavefront_undone_steps(), 4 * windowed.wavefront_rollbacks());
         }
         EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary.neighbor_list().rebuild_count);
         expect_identical(windowed.state(), ordinary.state());
@@ -156,6 +175,7 @@ TEST(Wavefront, UndoneWindowsLeaveTheOrdinaryTrajectory) {
     Simulation sim(model(), start);
     EXPECT_THROW(sim.set_wavefront_guard(-1.0), graindrag::ConfigError);
     EXPECT_THROW(sim.set_wavefront_passes(Simulation::wavefront_max_passes + 1), graindrag::ConfigError);
+    EXPECT_THROW(sim.set_wavefront_depth(Simulation::wavefront_max_depth + 1), graindrag::ConfigError);
 }
 
 // Spills from two blocks back: a long, narrow periodic bed whose strips hold ~1300 grains, so
@@ -169,12 +189,15 @@ TEST(Wavefront, PairsReachingTwoBlocksAheadGiveTheOrdinaryTrajectory) {
     support::dilate(start, 1.01);
     const auto ordinary_run = run_with_depth(start, 1, 200);
     const Simulation& ordinary = *ordinary_run;
-    const auto windowed_run = run_with_depth(start, 3, 200);
-    const Simulation& windowed = *windowed_run;
-    EXPECT_EQ(windowed.wavefront_block_reach(), 2u);
-    EXPECT_GT(windowed.wavefront_windows(), 20u);
-    expect_identical(windowed.state(), ordinary.state());
-    expect_same_springs(windowed, ordinary);
+    for (const std::size_t passes : {1u, 4u}) {  // a later pass's first step adds two blocks' spills too
+        SCOPED_TRACE(fmt::format("passes {}", passes));
+        const auto windowed_run = run_with_depth(start, 3, 200, passes);
+        const Simulation& windowed = *windowed_run;
+        EXPECT_EQ(windowed.wavefront_block_reach(), 2u);
+        EXPECT_GT(windowed.wavefront_windows(), 20u / passes);
+        expect_identical(windowed.state(), ordinary.state());
+        expect_same_springs(windowed, ordinary);
+    }
 }
 
 // A blow-up inside a window: the window is undone and the run stops where the ordinary loop
@@ -188,7 +211,7 @@ TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
     strict.max_overlap = largest * (1.0 - 1e-9);
     std::vector<State> stopped;
     std::vector<std::string> messages;
-    for (const auto& [depth, passes] : {std::pair<std::size_t, std::size_t>{1, 1}, {4, 1}, {4, 8}}) {
+    for (const auto& [depth, passes] : {std::pair<std::size_t, std::size_t>{1, 1}, {4, 1}, {2, 8}}) {
         Simulation sim(strict, start);
         sim.set_wavefront_depth(depth);
         sim.set_wavefront_passes(passes);
@@ -201,6 +224,9 @@ TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
         if (depth > 1) {
             EXPECT_GT(sim.wavefront_windows(), 0u);
             EXPECT_GE(sim.wavefront_rollbacks(), 1u);
+        }
+        if (passes > 1) {  // the blow-up found after a later pass: the whole window undone
+            EXPECT_GT(sim.wavefront_undone_steps(), depth * sim.wavefront_rollbacks());
         }
         stopped.push_back(sim.state());
     }

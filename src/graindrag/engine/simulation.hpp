@@ -61,19 +61,21 @@ public:
     /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): on one
     /// thread, in a bed without intruder, run() advances up to this many steps in one pass over
     /// the bed. 0 (the default): auto, wavefront_auto_depth from N = wavefront_min_disks on;
-    /// 1: never. Results do not change.
+    /// 1: never; at most wavefront_max_depth (else ConfigError). Results do not change.
     void set_wavefront_depth(std::size_t depth);
     /// Most steps of one wavefront window, in passes of the depth: a window of up to
-    /// passes × depth steps is saved once, at its start, and kept or undone once, at its end
-    /// (each pass after the first runs as far as the guard then allows). 0 … wavefront_max_passes;
-    /// 0 (the default): wavefront_auto_passes. Results do not change.
+    /// passes × depth steps is saved once, at its start, checked after each pass and undone
+    /// whole if a check fails (each pass after the first runs as far as the guard then allows).
+    /// 0 … wavefront_max_passes (else ConfigError); 0 (the default): wavefront_auto_passes.
+    /// Results do not change.
     void set_wavefront_passes(std::size_t passes);
-    /// The window's guard: it starts only when the displacement bound, grown for all its steps
-    /// at `speed_factor` × the last step's max |v| (default 2), stays clear of the skin. Below 1
-    /// windows are undone often (tests of the undo); above, they start less often near a rebuild.
+    /// The window's guard: a pass takes only the steps for which the displacement bound, grown
+    /// at `speed_factor` × the last step's max |v| (default 2), stays clear of the skin (a
+    /// window starts only if its first pass gets 2). Below 1 windows are undone often (tests
+    /// of the undo); above, they are shorter near a rebuild.
     void set_wavefront_guard(double speed_factor);
-    /// How many force blocks ahead of its own the pairs of a block reach (as of the last window;
-    /// diagnostics).
+    /// How many force blocks ahead of its own the pairs of a block reach (as of the last window
+    /// tried, run or declined; 0 before any; diagnostics).
     [[nodiscard]] std::size_t wavefront_block_reach() const { return wavefront_reach_; }
     /// Windows run to the end and windows undone (a step in them might have needed a rebuild,
     /// by the displacement bound, or blew up).
@@ -81,6 +83,8 @@ public:
     [[nodiscard]] std::uint64_t wavefront_rollbacks() const { return wavefront_rollbacks_; }
     /// Steps taken in the windows run to the end (the rest were ordinary steps).
     [[nodiscard]] std::uint64_t wavefront_window_steps() const { return wavefront_window_steps_; }
+    /// Steps of the undone windows (run, then taken again the ordinary way).
+    [[nodiscard]] std::uint64_t wavefront_undone_steps() const { return wavefront_undone_steps_; }
     static constexpr std::size_t wavefront_max_depth = 16;
     static constexpr std::size_t wavefront_auto_depth = 8;
     static constexpr std::size_t wavefront_max_passes = 16;
@@ -138,6 +142,7 @@ private:
     std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach
     std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
     std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0, wavefront_window_steps_ = 0;
+    std::uint64_t wavefront_undone_steps_ = 0;
     WindowSnapshot snapshot_;
 };
 

@@ -64,7 +64,9 @@ std::size_t partner_block_reach(const NeighborList& list, const std::vector<Bloc
 }  // namespace
 
 void Simulation::set_wavefront_depth(std::size_t depth) {
-    wavefront_depth_ = std::min(depth, wavefront_max_depth);
+    if (depth > wavefront_max_depth)
+        throw ConfigError(fmt::format("wavefront depth {}: must be 0 … {} (0 = auto, 1 = off)", depth, wavefront_max_depth));
+    wavefront_depth_ = depth;
 }
 
 void Simulation::set_wavefront_passes(std::size_t passes) {
@@ -173,8 +175,9 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
             bound = grown_displacement_bound(bound, max_speed2[step]);
             undo = list_.stale(bound * bound, d, state_.intruder) || blow_up[step];
         }
-        if (undo) break;
+        if (undo || !std::isfinite(max_speed2[depth - 1])) break;
         steps = wavefront_guarded_steps(bound, max_speed2[depth - 1], std::min(fronts, max_depth - depth));
+        if (steps < 2) break;  // as for the first pass: a single step is left to run()
     }
     snapshot_.finish();
     if (undo) {
@@ -183,6 +186,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         // found again at the next evaluation.
         for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
         ++wavefront_rollbacks_;
+        wavefront_undone_steps_ += depth;
         // The ordinary steps that follow recompute what the window left in the blocks and the
         // fixed grains' loads (spills, statistics) before reading it.
         wavefront_cooldown_ = depth;

@@ -128,7 +128,7 @@ State build_packed_state(const SystemParams& system, const IntruderParams& intru
         used += relax_overlaps(box, d, state.intruder, tol, packing.max_iterations - used);
     }
     // Restore the true masses and inertia of the full-size grains, numbering them in space-
-    // filling order (rows of 2 d strips, alternating direction): neighbours get nearby indices,
+    // filling order (rows of 2 d strips, space_filling_order): neighbours get nearby indices,
     // so a thread's pairs and its disks share cache lines instead of bouncing between cores.
     const std::vector<std::size_t> order =
         space_filling_order(box, std::vector<Vec2>(d.position.begin(), d.position.begin() + static_cast<std::ptrdiff_t>(n)));

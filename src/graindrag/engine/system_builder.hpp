@@ -65,9 +65,11 @@ State build_packed_state(const SystemParams& system, const IntruderParams& intru
                          const PackingParams& packing);
 
 /// The order in which the packer numbers grains: strips of 2 d in y from the bottom, each
-/// strip along x, alternating direction (a space-filling path), ties kept in input order; in a
-/// box periodic in y the strips are visited folded (0, S−1, 1, S−2, …), so that no pair of
-/// neighbours lies more than about three strips apart in the numbering.
+/// strip along x, alternating direction (a space-filling path), ties kept in input order. In a
+/// box periodic in y the strips are visited folded (0, S−1, 1, S−2, …) and, within each strip,
+/// the cells of 2 d along x too (0, C−1, 1, …), every strip the same way, so that no pair of
+/// neighbours, across either periodic boundary, lies more than about two strips apart in the
+/// numbering (the wavefront's reach).
 /// Neighbours get nearby indices, so a force block's pairs and disks share cache lines and a
 /// thread's disks lie together in space.
 std::vector<std::size_t> space_filling_order(const geometry::Box& box, const std::vector<Vec2>& positions);

@@ -111,6 +111,14 @@ TEST(LoadedState, SpaceFillingOrderFoldsTheStripsOfAPeriodicBox) {
     for (std::size_t k = 0; k < order.size(); ++k) place_of_strip[order[k] / 3] = static_cast<double>(k / 3);
     for (int s = 0; s < 5; ++s)
         EXPECT_LE(std::abs(place_of_strip[s] - place_of_strip[(s + 1) % 5]), 2.0) << "strips " << s << ", " << s + 1;
+    // Within a cell: x ascending at even places (cell 0, place 0), descending at odd ones
+    // (cell 9, place 1); in a box of 7 × 5 d (4 cells, 3 strips, the last ones short)
+    // the folded places of cells 0…3 are 0, 2, 3, 1.
+    EXPECT_EQ(space_filling_order(box, {{8.5, -4.0}, {-9.5, -4.0}, {9.5, -4.0}, {-8.5, -4.0}}),
+              (std::vector<std::size_t>{1, 3, 2, 0}));
+    const geometry::Box odd{7.0, 5.0, true};
+    EXPECT_EQ(space_filling_order(odd, {{3.0, 2.0}, {-0.5, -2.0}, {1.0, -2.0}, {2.5, -2.0}, {-3.0, -2.0}}),
+              (std::vector<std::size_t>{4, 3, 1, 2, 0}));
 }
 
 // The reach of the folded numbering in a periodic box of random grains at a bed's density: the
