@@ -165,30 +165,30 @@ std::vector<std::size_t> space_filling_order(const geometry::Box& box, const std
     const auto strip_of = [&](std::size_t i) {
         return static_cast<long>(std::floor((positions[i].y + 0.5 * box.length_y) / strip_width));
     };
-    if (!box.periodic_y) {
-        // Between walls: strips from the bottom up, x ascending and descending in turn.
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            const long sa = strip_of(a), sb = strip_of(b);
-            if (sa != sb) return sa < sb;
-            return sa % 2 != 0 ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
-        });
-        return order;
-    }
+    // Between walls: strips from the bottom up, x ascending and descending in turn.
     // Periodic in y (and x), both directions are folded: the strips are visited 0, S−1, 1, S−2, …
-    // and, within every strip in the same way, the cells of 2 d along x 0, C−1, 1, C−2, …. A
-    // disk's partners then lie within about two strips of it in the numbering, those across
-    // either periodic boundary included; in plain order those of the first strip would lie in
-    // the last, a whole bed ahead, and with the strips folded but x in plain order those across
-    // the x boundary a strip further (the reach of the wavefront windows, simulation_wavefront.cpp).
-    const auto cell_of = [&](std::size_t i) {
-        return folded(static_cast<long>(std::floor((positions[i].x + 0.5 * box.length_x) / strip_width)), n_cells);
+    // and, within every strip in the same way, the cells of 2 d along x 0, C−1, 1, C−2, …, x
+    // ascending and descending in turn. A disk's partners then lie within about two strips of
+    // it in the numbering, those across either periodic boundary included; in plain order those
+    // of the first strip would lie in the last, a whole bed ahead, and with the strips folded
+    // but x in plain order those across the x boundary a strip further (the reach of the
+    // wavefront windows, simulation_wavefront.cpp).
+    struct Key {
+        long strip = 0, cell = 0;  // places in the visit
+        bool descending = false;   // x within the cell
+    };
+    const auto key = [&](std::size_t i) -> Key {
+        const long strip = strip_of(i);
+        if (!box.periodic_y) return {strip, 0, strip % 2 != 0};
+        const long cell =
+            folded(static_cast<long>(std::floor((positions[i].x + 0.5 * box.length_x) / strip_width)), n_cells);
+        return {folded(strip, n_strips), cell, cell % 2 != 0};
     };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const long sa = folded(strip_of(a), n_strips), sb = folded(strip_of(b), n_strips);
-        if (sa != sb) return sa < sb;
-        const long ca = cell_of(a), cb = cell_of(b);
-        if (ca != cb) return ca < cb;
-        return ca % 2 != 0 ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
+        const Key ka = key(a), kb = key(b);
+        if (ka.strip != kb.strip) return ka.strip < kb.strip;
+        if (ka.cell != kb.cell) return ka.cell < kb.cell;
+        return ka.descending ? positions[a].x > positions[b].x : positions[a].x < positions[b].x;
     });
     return order;
 }
