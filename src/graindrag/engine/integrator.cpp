@@ -149,13 +149,13 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     // Sum of a disk's two lanes in both of them: x*x + y*y for the x lane, y*y + x*x (equal).
     const auto pair_sum = [](__m512d a) { return _mm512_add_pd(a, _mm512_permute_pd(a, 0x55)); };
     __m512i max_bits = _mm512_setzero_si512();
-    std::ptrdiff_t i = begin;
-    for (; i + 8 <= end; i += 8) {
+    // The Kicks kicks of disks i … i + 7 (their loads, h/m, friction), into v and ω.
+    const auto kick8 = [&](std::ptrdiff_t i, __m512d& v_lo, __m512d& v_hi, __m512d& w) {
         const __m512d hm = _mm512_mul_pd(vh, _mm512_loadu_pd(inv_mass + i));  // h/m_i
         const __m512d hm_lo = _mm512_permutexvar_pd(lo_of, hm), hm_hi = _mm512_permutexvar_pd(hi_of, hm);
         // The eight disks' loads (F_x, F_y, T, 0), two per zmm, into (F_x, F_y) of disks 0–3
         // and 4–7 and the eight torques.
-        double* l_at = load + 4 * i;
+        const double* l_at = load + 4 * i;
         const __m512d l01 = _mm512_loadu_pd(l_at), l23 = _mm512_loadu_pd(l_at + 8);
         const __m512d l45 = _mm512_loadu_pd(l_at + 16), l67 = _mm512_loadu_pd(l_at + 24);
         const __m512d f_lo = _mm512_permutex2var_pd(l01, force_lanes, l23);
@@ -163,10 +163,10 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
         const __m512d torque = _mm512_mask_blend_pd(0xf0, _mm512_permutex2var_pd(l01, torque_lanes, l23),
                                                     _mm512_permutex2var_pd(l45, torque_lanes, l67));
         const __m512d hi_torque = _mm512_mul_pd(_mm512_mul_pd(vh, _mm512_loadu_pd(inv_inertia + i)), torque);
-        double* v_at = velocity + 2 * i;
-        double* r_at = position + 2 * i;
-        __m512d v_lo = _mm512_loadu_pd(v_at), v_hi = _mm512_loadu_pd(v_at + 8);
-        __m512d w = _mm512_loadu_pd(omega + i);
+        const double* v_at = velocity + 2 * i;
+        v_lo = _mm512_loadu_pd(v_at);
+        v_hi = _mm512_loadu_pd(v_at + 8);
+        w = _mm512_loadu_pd(omega + i);
         for (int kick = 0; kick < Kicks; ++kick) {
             v_lo = _mm512_add_pd(v_lo, _mm512_mul_pd(hm_lo, f_lo));
             v_hi = _mm512_add_pd(v_hi, _mm512_mul_pd(hm_hi, f_hi));
@@ -188,9 +188,42 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
             }
             w = _mm512_add_pd(w, hi_torque);
         }
-        _mm512_storeu_pd(v_at, v_lo);
-        _mm512_storeu_pd(v_at + 8, v_hi);
-        _mm512_storeu_pd(omega + i, w);
+    };
+    // With basal friction a disk's kicks are a long chain (the kick, |v|², the square root, the
+    // division, keep · v; twice) which its drift then waits on. In one loop the out-of-order
+    // window held too few iterations to overlap those chains: the pass cost 1.6× the plain one
+    // (kernels_bench). So with friction the kicks of `friction_chunk` disks run first, as their
+    // own short loop (v and ω stored, still in L1), and then their drift: the same operations,
+    // bit for bit, and +4% on the paper's bed in steady drag (session 15). Without friction the
+    // split bought nothing, and the kicks stay in the drift's loop.
+    constexpr std::ptrdiff_t friction_chunk = 64;
+    const std::ptrdiff_t vector_end = begin + (end - begin) / 8 * 8;
+    std::ptrdiff_t kicked_end = begin;
+    std::ptrdiff_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+        double* l_at = load + 4 * i;
+        double* v_at = velocity + 2 * i;
+        double* r_at = position + 2 * i;
+        __m512d v_lo, v_hi, w;
+        if constexpr (Friction) {
+            if (i == kicked_end) {
+                kicked_end = std::min(i + friction_chunk, vector_end);
+                for (std::ptrdiff_t k = i; k < kicked_end; k += 8) {
+                    kick8(k, v_lo, v_hi, w);
+                    _mm512_storeu_pd(velocity + 2 * k, v_lo);
+                    _mm512_storeu_pd(velocity + 2 * k + 8, v_hi);
+                    _mm512_storeu_pd(omega + k, w);
+                }
+            }
+            v_lo = _mm512_loadu_pd(v_at);
+            v_hi = _mm512_loadu_pd(v_at + 8);
+            w = _mm512_loadu_pd(omega + i);
+        } else {
+            kick8(i, v_lo, v_hi, w);
+            _mm512_storeu_pd(v_at, v_lo);
+            _mm512_storeu_pd(v_at + 8, v_hi);
+            _mm512_storeu_pd(omega + i, w);
+        }
         _mm512_storeu_pd(l_at, zero);
         _mm512_storeu_pd(l_at + 8, zero);
         _mm512_storeu_pd(l_at + 16, zero);
@@ -273,13 +306,13 @@ std::int64_t kick_drift_avx2(std::ptrdiff_t begin, std::ptrdiff_t end, const geo
         return _mm256_blendv_epi8(a, b, _mm256_cmpgt_epi64(b, a));
     };
     __m256i max_bits = _mm256_setzero_si256();
-    std::ptrdiff_t i = begin;
-    for (; i + 4 <= end; i += 4) {
+    // The Kicks kicks of disks i … i + 3 (their loads, h/m, friction), into v and ω.
+    const auto kick4 = [&](std::ptrdiff_t i, __m256d& v_lo, __m256d& v_hi, __m256d& w) {
         const __m256d hm = _mm256_mul_pd(vh, _mm256_loadu_pd(inv_mass + i));  // h/m_i
         const __m256d hm_lo = _mm256_permute4x64_pd(hm, 0b01010000);          // disks 0, 0, 1, 1
         const __m256d hm_hi = _mm256_permute4x64_pd(hm, 0b11111010);          // disks 2, 2, 3, 3
         // The four loads (F_x, F_y, T, 0): the forces of disks 0–1 and 2–3, and the torques.
-        double* l_at = load + 4 * i;
+        const double* l_at = load + 4 * i;
         const __m256d l0 = _mm256_load_pd(l_at), l1 = _mm256_load_pd(l_at + 4);
         const __m256d l2 = _mm256_load_pd(l_at + 8), l3 = _mm256_load_pd(l_at + 12);
         const __m256d f_lo = _mm256_permute2f128_pd(l0, l1, 0x20);
@@ -288,10 +321,9 @@ std::int64_t kick_drift_avx2(std::ptrdiff_t begin, std::ptrdiff_t end, const geo
             _mm256_unpacklo_pd(_mm256_permute2f128_pd(l0, l1, 0x31), _mm256_permute2f128_pd(l2, l3, 0x31)),
             0b11011000);
         const __m256d hi_torque = _mm256_mul_pd(_mm256_mul_pd(vh, _mm256_loadu_pd(inv_inertia + i)), torque);
-        double* v_at = velocity + 2 * i;
-        double* r_at = position + 2 * i;
-        __m256d v_lo = _mm256_loadu_pd(v_at), v_hi = _mm256_loadu_pd(v_at + 4);
-        __m256d w = _mm256_loadu_pd(omega + i);
+        v_lo = _mm256_loadu_pd(velocity + 2 * i);
+        v_hi = _mm256_loadu_pd(velocity + 2 * i + 4);
+        w = _mm256_loadu_pd(omega + i);
         for (int kick = 0; kick < Kicks; ++kick) {
             v_lo = _mm256_add_pd(v_lo, _mm256_mul_pd(hm_lo, f_lo));
             v_hi = _mm256_add_pd(v_hi, _mm256_mul_pd(hm_hi, f_hi));
@@ -310,9 +342,37 @@ std::int64_t kick_drift_avx2(std::ptrdiff_t begin, std::ptrdiff_t end, const geo
             }
             w = _mm256_add_pd(w, hi_torque);
         }
-        _mm256_storeu_pd(v_at, v_lo);
-        _mm256_storeu_pd(v_at + 4, v_hi);
-        _mm256_storeu_pd(omega + i, w);
+    };
+    // With friction the kicks of friction_chunk disks first, then their drift, as in
+    // kick_drift_avx512 (there the reason).
+    constexpr std::ptrdiff_t friction_chunk = 64;
+    const std::ptrdiff_t vector_end = begin + (end - begin) / 4 * 4;
+    std::ptrdiff_t kicked_end = begin;
+    std::ptrdiff_t i = begin;
+    for (; i + 4 <= end; i += 4) {
+        double* l_at = load + 4 * i;
+        double* v_at = velocity + 2 * i;
+        double* r_at = position + 2 * i;
+        __m256d v_lo, v_hi, w;
+        if constexpr (Friction) {
+            if (i == kicked_end) {
+                kicked_end = std::min(i + friction_chunk, vector_end);
+                for (std::ptrdiff_t k = i; k < kicked_end; k += 4) {
+                    kick4(k, v_lo, v_hi, w);
+                    _mm256_storeu_pd(velocity + 2 * k, v_lo);
+                    _mm256_storeu_pd(velocity + 2 * k + 4, v_hi);
+                    _mm256_storeu_pd(omega + k, w);
+                }
+            }
+            v_lo = _mm256_loadu_pd(v_at);
+            v_hi = _mm256_loadu_pd(v_at + 4);
+            w = _mm256_loadu_pd(omega + i);
+        } else {
+            kick4(i, v_lo, v_hi, w);
+            _mm256_storeu_pd(v_at, v_lo);
+            _mm256_storeu_pd(v_at + 4, v_hi);
+            _mm256_storeu_pd(omega + i, w);
+        }
         for (int k = 0; k < 16; k += 4) _mm256_store_pd(l_at + k, zero);
         _mm256_storeu_pd(angle + i, _mm256_add_pd(_mm256_loadu_pd(angle + i), _mm256_mul_pd(vdt, w)));
         // Drift and wrap (Box::wrap_once: r ≥ L/2 → r − L, r < −L/2 → r + L).

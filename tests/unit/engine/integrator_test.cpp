@@ -62,7 +62,7 @@ TEST(KickDrift, FusedEqualsSeparateKicksAndDrift) {
         const geometry::Box box{30.0, 20.0, periodic_y};
         for (const double mu_b_g : {0.0, 0.05}) {
             for (const bool closing_kick : {false, true}) {
-                for (const std::size_t n : {1u, 7u, 8u, 13u, 64u, 101u}) {
+                for (const std::size_t n : {1u, 7u, 8u, 13u, 64u, 101u, 200u}) {
                     Disks fused = random_disks(n, box, 17 + n);
                     Disks separate = fused;
                     std::vector<Vec2> reference = fused.position;
