@@ -105,6 +105,30 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
     return std::bit_cast<double>(max_d2_bits);
 }
 
+#if !(defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)) && !defined(__AVX2__)
+/// The Kicks kicks with basal friction of disks [begin, end) alone (v and ω stored; the loads
+/// left for the drift that follows): with kick_drift_range<0, …> over the same disks, the
+/// operations of kick_drift_range<Kicks, true, …>, bit for bit (see kick_drift_rows).
+template <int Kicks>
+void kick_friction_range(std::ptrdiff_t begin, std::ptrdiff_t end, double h, double mu_b_g,
+                         Vec2* __restrict velocity, double* __restrict omega,
+                         const Load* __restrict load, const double* __restrict inv_mass,
+                         const double* __restrict inv_inertia) {
+    for (std::ptrdiff_t i = begin; i < end; ++i) {
+        Vec2 v = velocity[i];
+        double w = omega[i];
+        for (int kick = 0; kick < Kicks; ++kick) {
+            v = v + (h * inv_mass[i]) * load[i].force;
+            v = contact::apply_basal_friction(v, mu_b_g, h);
+            w = w + h * inv_inertia[i] * load[i].torque;
+        }
+        velocity[i].x = v.x;
+        velocity[i].y = v.y;
+        omega[i] = w;
+    }
+}
+#endif
+
 #if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)
 /// The same kick-drift as kick_drift_range, eight disks per iteration, written with AVX-512
 /// intrinsics on the (x, y) arrays as they lie in memory: a Vec2 array is a flat array of
@@ -469,6 +493,27 @@ double kick_drift_rows(const geometry::Box& box, Disks& disks, std::size_t first
                                 &disks.load.data()->force.x, disks.inv_mass.data(),
                                 disks.inv_inertia.data(), reference ? &reference->x : nullptr, done);
         begin = done;  // the scalar loop below takes the remaining < 4 disks
+    }
+#else
+    // No vector kernel (the portable build): with friction, the kicks of 64 disks first and then
+    // their drift, as the vector kernels do (kick_drift_avx512 says why).
+    if (friction) {
+        constexpr std::ptrdiff_t friction_chunk = 64;
+        const auto drift = kick_drift_range<0, false, Speed>;
+        for (std::ptrdiff_t c = begin; c < end; c += friction_chunk) {
+            const std::ptrdiff_t c_end = std::min(c + friction_chunk, end);
+            if (closing_kick_first)
+                kick_friction_range<2>(c, c_end, h, mu_b_g, disks.velocity.data(), disks.angular_velocity.data(),
+                                       disks.load.data(), disks.inv_mass.data(), disks.inv_inertia.data());
+            else
+                kick_friction_range<1>(c, c_end, h, mu_b_g, disks.velocity.data(), disks.angular_velocity.data(),
+                                       disks.load.data(), disks.inv_mass.data(), disks.inv_inertia.data());
+            const double part = drift(c, c_end, box, h, mu_b_g, dt, disks.position.data(), disks.velocity.data(),
+                                      disks.angle.data(), disks.angular_velocity.data(), disks.image_x.data(),
+                                      disks.load.data(), disks.inv_mass.data(), disks.inv_inertia.data(), reference);
+            max_bits = std::max(max_bits, std::bit_cast<std::int64_t>(part));
+        }
+        return std::bit_cast<double>(max_bits);
     }
 #endif
     const auto range = closing_kick_first
