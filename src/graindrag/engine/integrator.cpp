@@ -105,6 +105,9 @@ double kick_drift_range(std::ptrdiff_t begin, std::ptrdiff_t end, const geometry
     return std::bit_cast<double>(max_d2_bits);
 }
 
+/// With basal friction the kicks of this many disks run before their drift (kick_drift_avx512).
+constexpr std::ptrdiff_t friction_chunk = 64;
+
 #if !(defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)) && !defined(__AVX2__)
 /// The Kicks kicks with basal friction of disks [begin, end) alone (v and ω stored; the loads
 /// left for the drift that follows): with kick_drift_range<0, …> over the same disks, the
@@ -126,6 +129,19 @@ void kick_friction_range(std::ptrdiff_t begin, std::ptrdiff_t end, double h, dou
         velocity[i].y = v.y;
         omega[i] = w;
     }
+}
+#endif
+
+#if (defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__BMI2__)) || defined(__AVX2__)
+/// The vector kernels' kicks with friction run ahead of their drift by friction_chunk disks
+/// (kick_drift_avx512 says why): at the drift's vector step i, when i has caught up with the
+/// kicked disks, the kicks of the next chunk's groups of Width disks, [i, kicked_end).
+template <std::ptrdiff_t Width, class KickAndStore>
+inline void kick_chunk_ahead(std::ptrdiff_t i, std::ptrdiff_t vector_end, std::ptrdiff_t& kicked_end,
+                             KickAndStore kick_and_store) {
+    if (i != kicked_end) return;
+    kicked_end = std::min(i + friction_chunk, vector_end);
+    for (std::ptrdiff_t k = i; k < kicked_end; k += Width) kick_and_store(k);
 }
 #endif
 
@@ -217,10 +233,9 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     // division, keep · v; twice) which its drift then waits on. In one loop the out-of-order
     // window held too few iterations to overlap those chains: the pass cost 1.6× the plain one
     // (kernels_bench). So with friction the kicks of `friction_chunk` disks run first, as their
-    // own short loop (v and ω stored, still in L1), and then their drift: the same operations,
-    // bit for bit, and +4% on the paper's bed in steady drag (session 15). Without friction the
-    // split bought nothing, and the kicks stay in the drift's loop.
-    constexpr std::ptrdiff_t friction_chunk = 64;
+    // own short loop (kick_chunk_ahead; v and ω stored, still in L1), then their drift: the
+    // same operations, bit for bit, and 1.03–1.06× on the paper's bed in steady drag (session
+    // 15). Without friction the split bought nothing, and the kicks stay in the drift's loop.
     const std::ptrdiff_t vector_end = begin + (end - begin) / 8 * 8;
     std::ptrdiff_t kicked_end = begin;
     std::ptrdiff_t i = begin;
@@ -230,15 +245,12 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
         double* r_at = position + 2 * i;
         __m512d v_lo, v_hi, w;
         if constexpr (Friction) {
-            if (i == kicked_end) {
-                kicked_end = std::min(i + friction_chunk, vector_end);
-                for (std::ptrdiff_t k = i; k < kicked_end; k += 8) {
-                    kick8(k, v_lo, v_hi, w);
-                    _mm512_storeu_pd(velocity + 2 * k, v_lo);
-                    _mm512_storeu_pd(velocity + 2 * k + 8, v_hi);
-                    _mm512_storeu_pd(omega + k, w);
-                }
-            }
+            kick_chunk_ahead<8>(i, vector_end, kicked_end, [&](std::ptrdiff_t k) {
+                kick8(k, v_lo, v_hi, w);
+                _mm512_storeu_pd(velocity + 2 * k, v_lo);
+                _mm512_storeu_pd(velocity + 2 * k + 8, v_hi);
+                _mm512_storeu_pd(omega + k, w);
+            });
             v_lo = _mm512_loadu_pd(v_at);
             v_hi = _mm512_loadu_pd(v_at + 8);
             w = _mm512_loadu_pd(omega + i);
@@ -369,7 +381,6 @@ std::int64_t kick_drift_avx2(std::ptrdiff_t begin, std::ptrdiff_t end, const geo
     };
     // With friction the kicks of friction_chunk disks first, then their drift, as in
     // kick_drift_avx512 (there the reason).
-    constexpr std::ptrdiff_t friction_chunk = 64;
     const std::ptrdiff_t vector_end = begin + (end - begin) / 4 * 4;
     std::ptrdiff_t kicked_end = begin;
     std::ptrdiff_t i = begin;
@@ -379,15 +390,12 @@ std::int64_t kick_drift_avx2(std::ptrdiff_t begin, std::ptrdiff_t end, const geo
         double* r_at = position + 2 * i;
         __m256d v_lo, v_hi, w;
         if constexpr (Friction) {
-            if (i == kicked_end) {
-                kicked_end = std::min(i + friction_chunk, vector_end);
-                for (std::ptrdiff_t k = i; k < kicked_end; k += 4) {
-                    kick4(k, v_lo, v_hi, w);
-                    _mm256_storeu_pd(velocity + 2 * k, v_lo);
-                    _mm256_storeu_pd(velocity + 2 * k + 4, v_hi);
-                    _mm256_storeu_pd(omega + k, w);
-                }
-            }
+            kick_chunk_ahead<4>(i, vector_end, kicked_end, [&](std::ptrdiff_t k) {
+                kick4(k, v_lo, v_hi, w);
+                _mm256_storeu_pd(velocity + 2 * k, v_lo);
+                _mm256_storeu_pd(velocity + 2 * k + 4, v_hi);
+                _mm256_storeu_pd(omega + k, w);
+            });
             v_lo = _mm256_loadu_pd(v_at);
             v_hi = _mm256_loadu_pd(v_at + 4);
             w = _mm256_loadu_pd(omega + i);
@@ -498,7 +506,6 @@ double kick_drift_rows(const geometry::Box& box, Disks& disks, std::size_t first
     // No vector kernel (the portable build): with friction, the kicks of 64 disks first and then
     // their drift, as the vector kernels do (kick_drift_avx512 says why).
     if (friction) {
-        constexpr std::ptrdiff_t friction_chunk = 64;
         const auto drift = kick_drift_range<0, false, Speed>;
         for (std::ptrdiff_t c = begin; c < end; c += friction_chunk) {
             const std::ptrdiff_t c_end = std::min(c + friction_chunk, end);
