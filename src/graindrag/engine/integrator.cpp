@@ -231,8 +231,8 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     };
     // With basal friction a disk's kicks are a long chain (the kick, |v|², the square root, the
     // division, keep · v; twice) which its drift then waits on. In one loop the out-of-order
-    // window held too few iterations to overlap those chains: the pass cost 1.6× the plain one
-    // (kernels_bench). So with friction the kicks of `friction_chunk` disks run first, as their
+    // window held too few iterations to overlap those chains: the pass cost 1.25–1.7× the plain
+    // one (kernels_bench, BM_KickDriftFused/1 against /0). So with friction the kicks of `friction_chunk` disks run first, as their
     // own short loop (kick_chunk_ahead; v and ω stored, still in L1), then their drift: the
     // same operations, bit for bit, and 1.03–1.06× on the paper's bed in steady drag (session
     // 15). Without friction the split bought nothing, and the kicks stay in the drift's loop.

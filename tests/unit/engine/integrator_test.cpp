@@ -2,9 +2,11 @@
 // The fused kick-drift (vector kernel plus scalar tail) against the separate kicks and drift.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "graindrag/core/rng.hpp"
 #include "graindrag/engine/integrator.hpp"
@@ -87,6 +89,59 @@ TEST(KickDrift, FusedEqualsSeparateKicksAndDrift) {
     }
     EXPECT_GT(wraps, 20);    // the seams were crossed, both ways
     EXPECT_GT(stopped, 20);  // basal friction stopped the slow grains
+}
+
+// The time loop's own calls: a thread's range or a wavefront block, [first, last) anywhere in
+// the bed (not on a multiple of the vector width), with max |Δr|² or max |v|² returned. Inside
+// the range the disks end as kick_disks (once or twice) then drift_disks leave them, bit for bit;
+// outside it nothing changes (the loads neither). With friction the kernels kick chunks of 64
+// disks ahead of their drift, so the ranges start and end inside such chunks.
+TEST(KickDrift, RangesOfTheBedEqualSeparateKicksAndDrift) {
+    const double dt = 0.05, h = 0.5 * dt;
+    const geometry::Box box{30.0, 20.0, true};
+    const std::size_t n = 200;
+    const std::pair<std::size_t, std::size_t> ranges[] = {{3, 190}, {13, 77}, {64, 200}, {0, 5}, {150, 151}, {9, 137}};
+    for (const double mu_b_g : {0.0, 0.05}) {
+        for (const bool closing_kick : {false, true}) {
+            for (const auto& [first, last] : ranges) {
+                for (const bool speed : {false, true}) {
+                    const Disks start = random_disks(n, box, 5 + first);
+                    std::vector<Vec2> reference = start.position;
+                    for (Vec2& r : reference) r += Vec2{-0.02, 0.01};
+                    Disks fused = start, separate = start;
+                    const double got =
+                        speed ? kick_drift_disk_range_speed(box, fused, first, last, h, mu_b_g, dt, closing_kick)
+                              : kick_drift_disk_range(box, fused, first, last, h, mu_b_g, dt, reference, closing_kick);
+                    if (closing_kick) kick_disks(separate, h, mu_b_g);
+                    kick_disks(separate, h, mu_b_g);
+                    drift_disks(box, separate, dt, reference);
+                    std::uint64_t expected_bits = 0;
+                    for (std::size_t i = 0; i < fused.size(); ++i) {
+                        const bool inside = i >= first && i < last;
+                        const Disks& want = inside ? separate : start;
+                        EXPECT_EQ(fused.position[i], want.position[i]) << "disk " << i;
+                        EXPECT_EQ(fused.velocity[i], want.velocity[i]) << "disk " << i;
+                        EXPECT_EQ(fused.angular_velocity[i], want.angular_velocity[i]) << "disk " << i;
+                        EXPECT_EQ(fused.angle[i], want.angle[i]) << "disk " << i;
+                        EXPECT_EQ(fused.image_x[i], want.image_x[i]) << "disk " << i;
+                        EXPECT_EQ(fused.load[i].force, inside ? Vec2{} : start.load[i].force) << "disk " << i;
+                        EXPECT_EQ(fused.load[i].torque, inside ? 0.0 : start.load[i].torque) << "disk " << i;
+                        if (inside && speed) {
+                            // |v|² rounded as the kernel rounds it: two products, then their sum
+                            // (volatile, so that this file cannot fuse them into one fma).
+                            const volatile double xx = want.velocity[i].x * want.velocity[i].x;
+                            const volatile double yy = want.velocity[i].y * want.velocity[i].y;
+                            expected_bits = std::max(expected_bits, std::bit_cast<std::uint64_t>(xx + yy));
+                        }
+                    }
+                    if (!speed)
+                        expected_bits = std::bit_cast<std::uint64_t>(max_displacement2(box, separate, reference, first, last));
+                    EXPECT_EQ(std::bit_cast<std::uint64_t>(got), expected_bits)
+                        << "range " << first << "…" << last << (speed ? " (speed)" : "");
+                }
+            }
+        }
+    }
 }
 
 // Grains whose trial speed lies at the stick threshold μ_b g h, one ulp either side, or
