@@ -120,6 +120,9 @@ void kick_friction_range(std::ptrdiff_t begin, std::ptrdiff_t end, double h, dou
     for (std::ptrdiff_t i = begin; i < end; ++i) {
         Vec2 v = velocity[i];
         double w = omega[i];
+        // kick_drift_range's kick, written out again: a shared inline helper made GCC's vector
+        // code of the portable build's kick-drift slower (0.92× in the gas and from rest, one
+        // run of 5 pairs, session 15).
         for (int kick = 0; kick < Kicks; ++kick) {
             v = v + (h * inv_mass[i]) * load[i].force;
             v = contact::apply_basal_friction(v, mu_b_g, h);
@@ -232,10 +235,11 @@ std::int64_t kick_drift_avx512(std::ptrdiff_t begin, std::ptrdiff_t end, const g
     // With basal friction a disk's kicks are a long chain (the kick, |v|², the square root, the
     // division, keep · v; twice) which its drift then waits on. In one loop the out-of-order
     // window held too few iterations to overlap those chains: the pass cost 1.25–1.7× the plain
-    // one (kernels_bench, BM_KickDriftFused/1 against /0). So with friction the kicks of `friction_chunk` disks run first, as their
-    // own short loop (kick_chunk_ahead; v and ω stored, still in L1), then their drift: the
-    // same operations, bit for bit, and 1.03–1.06× on the paper's bed in steady drag (session
-    // 15). Without friction the split bought nothing, and the kicks stay in the drift's loop.
+    // one (kernels_bench, BM_KickDriftFused/1 against /0). So with friction the kicks of
+    // `friction_chunk` disks run first, as their own short loop (kick_chunk_ahead; v and ω
+    // stored, still in L1), then their drift: the same operations, bit for bit, and 1.03–1.06×
+    // on the paper's bed in steady drag (session 15). Without friction the split bought
+    // nothing, and the kicks stay in the drift's loop.
     const std::ptrdiff_t vector_end = begin + (end - begin) / 8 * 8;
     std::ptrdiff_t kicked_end = begin;
     std::ptrdiff_t i = begin;
