@@ -82,10 +82,10 @@ State gas(bool periodic_y) {
 }
 }  // namespace
 
-// Passes of 2, 3, 4 and 8 steps, one or several to a window, give the ordinary loop's
-// trajectory over many rebuilds, in a fully periodic bed (folded numbering, spills across the
-// y boundary) and between bumpy walls with basal friction (spills to the fixed wall grains,
-// whose loads are compared too).
+// Passes of 2, 3, 4 and 8 steps, one or several to a window (in both directions over the
+// blocks), give the ordinary loop's trajectory over many rebuilds, in a fully periodic bed
+// (folded numbering, spills across the y boundary) and between bumpy walls with basal
+// friction (spills to the fixed wall grains, whose loads are compared too).
 TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
     const OneThread one_thread;
     for (const bool periodic_y : {true, false}) {
@@ -105,8 +105,10 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
             for (int chunk = 0; chunk < 4; ++chunk) windowed.run(100);  // windows cut at run()'s end
             EXPECT_GT(windowed.wavefront_window_steps(), 200u) << "most steps should run in windows";
             EXPECT_LE(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth * passes);
-            if (passes > 1) {  // windows of more than one pass
+            if (passes > 1) {  // windows of more than one pass, the passes in both directions
                 EXPECT_GT(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth);
+                EXPECT_GT(windowed.wavefront_ascending_passes(), windowed.wavefront_windows() / 2);
+                EXPECT_GT(windowed.wavefront_descending_passes(), windowed.wavefront_windows() / 2);
             }
             if (depth == 8 && passes == 1) windows_of_one_pass = windowed.wavefront_windows();
             if (depth == 8 && passes == 8) {  // the guard lets later passes go on: fewer, longer windows
@@ -195,6 +197,10 @@ TEST(Wavefront, PairsReachingTwoBlocksAheadGiveTheOrdinaryTrajectory) {
         const Simulation& windowed = *windowed_run;
         EXPECT_EQ(windowed.wavefront_block_reach(), 2u);
         EXPECT_GT(windowed.wavefront_windows(), 20u / passes);
+        EXPECT_GT(windowed.wavefront_descending_passes(), 0u);
+        if (passes > 1) {
+            EXPECT_GT(windowed.wavefront_ascending_passes(), 0u);
+        }
         expect_identical(windowed.state(), ordinary.state());
         expect_same_springs(windowed, ordinary);
     }

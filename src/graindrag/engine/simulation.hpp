@@ -85,6 +85,10 @@ public:
     [[nodiscard]] std::uint64_t wavefront_window_steps() const { return wavefront_window_steps_; }
     /// Steps of the undone windows (run, then taken again the ordinary way).
     [[nodiscard]] std::uint64_t wavefront_undone_steps() const { return wavefront_undone_steps_; }
+    /// Passes run over the force blocks in ascending and in descending order (those of undone
+    /// windows included): each pass goes the other way from the last sweep over the bed.
+    [[nodiscard]] std::uint64_t wavefront_ascending_passes() const { return wavefront_ascending_passes_; }
+    [[nodiscard]] std::uint64_t wavefront_descending_passes() const { return wavefront_descending_passes_; }
     static constexpr std::size_t wavefront_max_depth = 16;
     static constexpr std::size_t wavefront_auto_depth = 8;
     static constexpr std::size_t wavefront_max_passes = 16;
@@ -102,6 +106,12 @@ private:
     [[nodiscard]] std::size_t wavefront_guarded_steps(double bound, double speed2, std::size_t most) const;
     /// The wavefront depth (steps per pass) to use now (1: off).
     [[nodiscard]] std::size_t wavefront_depth() const;
+    /// One pass of a window: `steps` steps (the window's first..first + steps − 1) over the
+    /// force blocks in ascending or descending order (simulation_wavefront.cpp).
+    void run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
+                                      bool fused_first, double* max_speed2, bool* blow_up);
+    void run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
+                                       bool fused_first, double* max_speed2, bool* blow_up);
     /// Build the neighbour list at the current positions (and reset the displacement bound).
     void rebuild_list();
     /// displacement_bound_ after one more step whose fastest disk had |v|² = max_speed2.
@@ -143,6 +153,9 @@ private:
     std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
     std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0, wavefront_window_steps_ = 0;
     std::uint64_t wavefront_undone_steps_ = 0;
+    std::uint64_t wavefront_ascending_passes_ = 0, wavefront_descending_passes_ = 0;
+    std::uint64_t wavefront_last_step_ = ~std::uint64_t{0};  ///< the step the last window ended at
+    bool wavefront_last_descending_ = false;                 ///< its last pass's direction
     WindowSnapshot snapshot_;
 };
 

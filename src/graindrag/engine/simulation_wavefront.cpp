@@ -19,6 +19,17 @@
 // run()'s ordinary step: the same kick-drift per block range, the same contact law, the spills
 // added in the same block order; so the trajectory is the same, bit for bit (tested).
 //
+// Passes in both directions. A pass's first front reads the whole bed from memory, and at
+// N = 1.6·10⁵ it took 2.5× as long per block as the later fronts, which find the blocks in
+// the cache (session 16). What the last pass, ordinary step or rebuild touched last is still
+// in the L3 cache (8–16 MB here), so each pass sweeps back the way the last one came. In a
+// descending pass step k kicks, drifts and takes the forces of block B − 1 − (t − kL) at
+// sweep t, all three at once: blocks b + 1 … b + L, whose positions the forces of b need, it
+// has drifted before, and step k + 1 reaches them only L sweeps later; the spills into b
+// come from blocks b − L … b − 1, which step k − 1 has passed by the time step k kicks b
+// (it runs L blocks ahead, and first in each sweep). Each disk again gets its own block's
+// contacts, then the spills in block order, as in the ordinary step.
+//
 // Why it may be undone. run() decides at every step from the step's max |v| whether the list
 // is still valid, before that step's forces; in a pass the forces of early blocks come before
 // the kicks of late ones. A window of one or more passes therefore saves what it changes
@@ -98,6 +109,72 @@ std::size_t Simulation::wavefront_guarded_steps(double bound, double speed2, std
     return steps;
 }
 
+void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
+                                              bool fused_first, double* max_speed2, bool* blow_up) {
+    Disks& d = state_.disks;
+    const std::vector<BlockRange>& ranges = scratch_.ranges;
+    const std::size_t n_blocks = ranges.size(), lag = reach;
+    const double dt = params_.dt, h = 0.5 * dt;
+    const double mu_b_g = params_.basal_mu * params_.gravity;
+    const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
+    for (std::size_t t = 0; t < n_sweeps; ++t) {
+        for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {  // the steps in order
+            const std::size_t step = first + k;                   // in the window
+            const std::size_t b = t - k * lag;
+            if (b < n_blocks) {
+                const BlockRange& r = ranges[b];
+                if (step == 0)
+                    snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
+                else
+                    add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
+                const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
+                                                              mu_b_g, dt, step > 0 || fused_first);
+                if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;  // a NaN wins, as in the kernel's max
+            }
+            if (b >= reach && b - reach < n_blocks) {
+                const std::size_t f = b - reach;
+                if (step == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
+                // A pass's first front finds the disks ahead and the springs in memory, as
+                // an ordinary step does; the later ones find them in the cache, where the
+                // prefetches only cost instructions.
+                disk_forces_of_block(params_, state_.box, d, list_, scratch_, f,
+                                     k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
+                blow_up[step] = blow_up[step] || scratch_.blocks[f].max_overlap > params_.max_overlap;
+            }
+        }
+    }
+}
+
+void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
+                                               bool fused_first, double* max_speed2, bool* blow_up) {
+    Disks& d = state_.disks;
+    const std::vector<BlockRange>& ranges = scratch_.ranges;
+    const std::size_t n_blocks = ranges.size(), lag = reach;
+    const double dt = params_.dt, h = 0.5 * dt;
+    const double mu_b_g = params_.basal_mu * params_.gravity;
+    const std::size_t n_sweeps = n_blocks + (steps - 1) * lag;
+    for (std::size_t t = 0; t < n_sweeps; ++t) {
+        for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {
+            const std::size_t step = first + k;
+            const std::size_t s = t - k * lag;  // blocks from the top
+            if (s >= n_blocks) continue;
+            const std::size_t b = n_blocks - 1 - s;
+            const BlockRange& r = ranges[b];
+            if (step == 0)
+                snapshot_.save_disks(d, r.row_begin, r.row_end);
+            else
+                add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
+            const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
+                                                          mu_b_g, dt, step > 0 || fused_first);
+            if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;
+            if (step == 0) snapshot_.save_springs(list_, r.pair_begin, r.pair_end);
+            disk_forces_of_block(params_, state_.box, d, list_, scratch_, b,
+                                 k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
+            blow_up[step] = blow_up[step] || scratch_.blocks[b].max_overlap > params_.max_overlap;
+        }
+    }
+}
+
 std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {
     Disks& d = state_.disks;
     const std::size_t fronts = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
@@ -123,8 +200,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     // auto depth leaves such beds to the ordinary step; a depth set by hand runs them (tests).
     if (wavefront_depth_ == 0 && (steps - 1) * lag >= n_blocks) return 0;
 
-    const double dt = params_.dt, h = 0.5 * dt;
-    const double mu_b_g = params_.basal_mu * params_.gravity;
+    const double dt = params_.dt;
     std::array<double, wavefront_max_depth * wavefront_max_passes> max_speed2{};
     std::array<bool, wavefront_max_depth * wavefront_max_passes> blow_up{};
     snapshot_.begin(d, list_);
@@ -141,35 +217,19 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     double bound = displacement_bound_;
     bool undo = false;
     std::size_t depth = 0;  // the window's steps so far
+    // Passes alternate in direction, each starting where the last pass over the bed ended (a
+    // window's first pass: where an ordinary step or the last window ended), so that what the
+    // last fronts left in the cache is what the next pass's first front reads first.
+    bool descending = !(wavefront_last_step_ == state_.step && !wavefront_last_descending_);
     while (steps > 0) {
         const std::size_t first = depth;
-        const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
-        for (std::size_t t = 0; t < n_sweeps; ++t) {
-            for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {  // the steps in order
-                const std::size_t step = first + k;                   // in the window
-                const std::size_t b = t - k * lag;
-                if (b < n_blocks) {
-                    const BlockRange& r = ranges[b];
-                    if (step == 0)
-                        snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
-                    else
-                        add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
-                    const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
-                                                                  mu_b_g, dt, step > 0 || fused_first);
-                    if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;  // a NaN wins, as in the kernel's max
-                }
-                if (b >= reach && b - reach < n_blocks) {
-                    const std::size_t f = b - reach;
-                    if (step == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
-                    // A pass's first front finds the disks ahead and the springs in memory, as
-                    // an ordinary step does; the later ones find them in the cache, where the
-                    // prefetches only cost instructions.
-                    disk_forces_of_block(params_, state_.box, d, list_, scratch_, f,
-                                         k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
-                    blow_up[step] = blow_up[step] || scratch_.blocks[f].max_overlap > params_.max_overlap;
-                }
-            }
-        }
+        if (descending)
+            run_wavefront_pass_descending(first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
+        else
+            run_wavefront_pass_ascending(first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
+        ++(descending ? wavefront_descending_passes_ : wavefront_ascending_passes_);
+        wavefront_last_descending_ = descending;
+        descending = !descending;
         depth += steps;
         for (std::size_t step = first; step < depth && !undo; ++step) {
             bound = grown_displacement_bound(bound, max_speed2[step]);
@@ -198,6 +258,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     }
     displacement_bound_ = bound;
     last_max_speed2_ = max_speed2[depth - 1];
+    wavefront_last_step_ = state_.step;
     ++wavefront_windows_;
     wavefront_window_steps_ += depth;
     intruder_forces(params_, state_.box, d, state_.intruder, list_, scratch_);  // (none: resets)
