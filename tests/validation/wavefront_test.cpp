@@ -243,6 +243,25 @@ TEST(Wavefront, BlowUpInsideAWindowStopsAtTheOrdinaryStep) {
     }
 }
 
+// Auto depth: as many fronts as keep the blocks between the first and the last within the
+// cache budget, fewer where the pairs reach further, never fewer than the auto minimum nor
+// more than the maximum.
+TEST(Wavefront, AutoDepthKeepsTheFrontsBlocksWithinTheCacheBudget) {
+    const OneThread one_thread;
+    Simulation sim(model(), gas(true));
+    sim.set_wavefront_depth(2);
+    sim.run(20);
+    ASSERT_GT(sim.wavefront_windows(), 0u);
+    EXPECT_EQ(sim.wavefront_fronts(), 2u) << "a depth set by hand is kept";
+    // 4 blocks of 2100 grains: about 0.35 MB each, so 16 fit the 7 MiB budget at a reach of 1.
+    EXPECT_EQ(sim.wavefront_auto_fronts(1), Simulation::wavefront_max_depth);
+    const std::size_t at_two = sim.wavefront_auto_fronts(2), at_three = sim.wavefront_auto_fronts(3);
+    EXPECT_LT(at_two, Simulation::wavefront_max_depth);
+    EXPECT_GE(at_two, at_three);
+    EXPECT_GT(at_two, at_three) << "three blocks of reach leave room for fewer fronts than two";
+    EXPECT_EQ(sim.wavefront_auto_fronts(100), Simulation::wavefront_auto_depth);
+}
+
 // The depth by hand and automatic: on for large beds without intruder, off with one.
 TEST(Wavefront, RunsOnlyWithoutIntruder) {
     const OneThread one_thread;

@@ -60,8 +60,10 @@ public:
 
     /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): on one
     /// thread, in a bed without intruder, run() advances up to this many steps in one pass over
-    /// the bed. 0 (the default): auto, wavefront_auto_depth from N = wavefront_min_disks on;
-    /// 1: never; at most wavefront_max_depth (else ConfigError). Results do not change.
+    /// the bed. 0 (the default): auto, from N = wavefront_min_disks on, as many steps as keep
+    /// the fronts' blocks within wavefront_cache_budget, wavefront_auto_depth to
+    /// wavefront_max_depth; 1: never; at most wavefront_max_depth (else ConfigError). Results
+    /// do not change.
     void set_wavefront_depth(std::size_t depth);
     /// Most steps of one wavefront window, in passes of the depth: a window of up to
     /// passes × depth steps is saved once, at its start, checked after each pass and undone
@@ -77,6 +79,11 @@ public:
     /// How many force blocks ahead of its own the pairs of a block reach (as of the last window
     /// tried, run or declined; 0 before any; diagnostics).
     [[nodiscard]] std::size_t wavefront_block_reach() const { return wavefront_reach_; }
+    /// The depth (steps per pass) of the last window tried; 0 before any.
+    [[nodiscard]] std::size_t wavefront_fronts() const { return wavefront_fronts_; }
+    /// Auto depth for a reach of `reach` blocks, from the bed's current blocks and list: the
+    /// fronts' blocks (reach × fronts of them) within wavefront_cache_budget.
+    [[nodiscard]] std::size_t wavefront_auto_fronts(std::size_t reach) const;
     /// Windows run to the end and windows undone (a step in them might have needed a rebuild,
     /// by the displacement bound, or blew up).
     [[nodiscard]] std::uint64_t wavefront_windows() const { return wavefront_windows_; }
@@ -94,6 +101,10 @@ public:
     static constexpr std::size_t wavefront_max_passes = 16;
     static constexpr std::size_t wavefront_auto_passes = 8;
     static constexpr std::size_t wavefront_min_disks = 65536;
+    /// The bytes of the blocks between a pass's first and last fronts that auto depth keeps
+    /// within: 7 MiB, below the 8–16 MB of L3 cache that one core of the development VM
+    /// streams from at L3 speed (docs/performance.md, session 16).
+    static constexpr std::size_t wavefront_cache_budget = std::size_t{7} << 20;
 
 private:
     /// Steps [0, max_steps) of run() on a team of threads; returns how many it completed.
@@ -104,7 +115,8 @@ private:
     /// How many steps (at most `most`) the wavefront's guard lets a pass take from the
     /// displacement bound `bound` and the last step's max |v|² `speed2`.
     [[nodiscard]] std::size_t wavefront_guarded_steps(double bound, double speed2, std::size_t most) const;
-    /// The wavefront depth (steps per pass) to use now (1: off).
+    /// The wavefront depth (steps per pass) to use now: 1 (off), the depth set, or for auto
+    /// its least, wavefront_auto_depth (wavefront_auto_fronts then sets it per window).
     [[nodiscard]] std::size_t wavefront_depth() const;
     /// One pass of a window: `steps` steps (the window's first..first + steps − 1) over the
     /// force blocks in ascending or descending order (simulation_wavefront.cpp).
@@ -150,6 +162,7 @@ private:
     std::size_t wavefront_cooldown_ = 0;     ///< ordinary steps to take before the next window
     double wavefront_guard_ = 2.0;           ///< set_wavefront_guard
     std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach
+    std::size_t wavefront_fronts_ = 0;       ///< depth of the last window tried
     std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
     std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0, wavefront_window_steps_ = 0;
     std::uint64_t wavefront_undone_steps_ = 0;

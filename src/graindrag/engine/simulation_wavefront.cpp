@@ -175,17 +175,21 @@ void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t st
     }
 }
 
+std::size_t Simulation::wavefront_auto_fronts(std::size_t reach) const {
+    // The bytes of one block that a front reads and writes: the disks' arrays per row, and per
+    // pair (i, j), its spring and r_i + r_j.
+    const Disks& d = state_.disks;
+    constexpr std::size_t bytes_per_row = 2 * sizeof(Vec2) + sizeof(int) + 5 * sizeof(double) + sizeof(Load);
+    constexpr std::size_t bytes_per_pair = sizeof(Pair) + 2 * sizeof(double);
+    const std::size_t n_blocks = std::max<std::size_t>(scratch_.ranges.size(), 1);
+    const std::size_t block_bytes = (d.n_mobile * bytes_per_row + list_.pairs.size() * bytes_per_pair) / n_blocks;
+    const std::size_t footprint = std::max<std::size_t>(reach, 1) * std::max<std::size_t>(block_bytes, 1);
+    return std::clamp(wavefront_cache_budget / footprint, wavefront_auto_depth, wavefront_max_depth);
+}
+
 std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {
     Disks& d = state_.disks;
-    const std::size_t fronts = static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, wavefront_depth()));
-    if (fronts < 2 || !std::isfinite(last_max_speed2_)) return 0;
-    const std::size_t max_depth =
-        static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, fronts * wavefront_passes_));
-    // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk must
-    // stay clear of the skin for all the pass's steps; near a rebuild the pass is shortened to
-    // the steps for which it does.
-    std::size_t steps = wavefront_guarded_steps(displacement_bound_, last_max_speed2_, fronts);
-    if (steps < 2) return 0;
+    if (max_steps < 2 || wavefront_depth() < 2 || !std::isfinite(last_max_speed2_)) return 0;
     // Right after a rebuild (or new springs) the ordinary step finds the springs' pairs first.
     if (forces_need_spring_search(d, list_, scratch_)) return 0;
     prepare_forces(d, list_, scratch_);
@@ -196,6 +200,16 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         wavefront_reach_build_ = list_.rebuild_count;
     }
     const std::size_t reach = wavefront_reach_, lag = reach;  // blocks between the fronts
+    const std::size_t fronts = static_cast<std::size_t>(std::min<std::uint64_t>(
+        max_steps, wavefront_depth_ > 0 ? wavefront_depth_ : wavefront_auto_fronts(reach)));
+    const std::size_t max_depth =
+        static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, fronts * wavefront_passes_));
+    // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk must
+    // stay clear of the skin for all the pass's steps; near a rebuild the pass is shortened to
+    // the steps for which it does.
+    wavefront_fronts_ = fronts;
+    std::size_t steps = wavefront_guarded_steps(displacement_bound_, last_max_speed2_, fronts);
+    if (steps < 2) return 0;
     // Fronts that do not overlap save nothing (the steps follow each other, block by block):
     // auto depth leaves such beds to the ordinary step; a depth set by hand runs them (tests).
     if (wavefront_depth_ == 0 && (steps - 1) * lag >= n_blocks) return 0;
