@@ -62,9 +62,9 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 add_test(NAME bench_throughput_smoke
   COMMAND ${CMAKE_COMMAND} -E env GRAINDRAG=$<TARGET_FILE:graindrag>
           ${PROJECT_SOURCE_DIR}/bench/throughput --steps 40 --size-steps 40 --settle 40 --steady-steps 40 --pairs 1 --repeats 1 --sizes 1
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
+          --size-pairs 1 --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
 set_tests_properties(bench_throughput_smoke PROPERTIES LABELS e2e TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "median paired ratio paper/disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*median paired ratio steady paper/dense disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*\n10000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\) +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+ +[0-9.]+ +0 \\(0 of 40, 0\\)"
+  PASS_REGULAR_EXPRESSION "median paired ratio paper/disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*median paired ratio steady paper/dense disk-only [0-9.]+ \\([0-9.]+-[0-9.]+\\).*\n10000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\) +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+ +[0-9.]+ +0 \\(0 of 40, 0\\).*relative to N = 10\\^4, paired \\(1 rounds.*\n1000 +[0-9.]+ \\([0-9.]+-[0-9.]+\\)"
   FAIL_REGULAR_EXPRESSION "error|unknown option")
 
 # Smoke test of the side-by-side comparison of two builds: the same binary twice must give the
