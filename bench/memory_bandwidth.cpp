@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The memory bandwidth one core sees, for the large-N floor in docs/performance.md: a plain
 // read of one array (one stream) and b = c b + a over two (two read streams and one write
-// stream, like the kick-drift), for arrays inside and beyond the caches. Counted bytes are the
+// stream, like the kick-drift), for arrays inside and beyond the caches (the read at 4–32 MiB
+// finds the edge of the L3 cache this core gets: 8–16 MB here, session 16). Counted bytes are the
 // ones the loop names (a write to a line just read needs no extra read).
 #include <benchmark/benchmark.h>
 
@@ -21,7 +22,7 @@ static void BM_ReadOneStream(benchmark::State& b) {
     }
     b.SetBytesProcessed(static_cast<std::int64_t>(b.iterations()) * static_cast<std::int64_t>(n * sizeof(double)));
 }
-BENCHMARK(BM_ReadOneStream)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadOneStream)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
 
 static void BM_ScaleAddTwoStreams(benchmark::State& b) {
     const auto n = static_cast<std::size_t>(b.range(0)) << 17;
