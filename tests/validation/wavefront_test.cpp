@@ -105,7 +105,12 @@ TEST(Wavefront, WindowsGiveTheOrdinaryTrajectoryBitForBit) {
             for (int chunk = 0; chunk < 4; ++chunk) windowed.run(100);  // windows cut at run()'s end
             EXPECT_GT(windowed.wavefront_window_steps(), 200u) << "most steps should run in windows";
             EXPECT_LE(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth * passes);
-            if (passes > 1) {  // windows of more than one pass, the passes in both directions
+            // Passes in both directions: within a window they alternate, and a window that
+            // follows another at once (one that took its most steps) goes the other way from
+            // that one's last pass; after an ordinary step, descending.
+            EXPECT_GT(windowed.wavefront_ascending_passes(), windowed.wavefront_windows() / 4);
+            EXPECT_GT(windowed.wavefront_descending_passes(), windowed.wavefront_windows() / 4);
+            if (passes > 1) {  // windows of more than one pass
                 EXPECT_GT(windowed.wavefront_window_steps(), windowed.wavefront_windows() * depth);
                 EXPECT_GT(windowed.wavefront_ascending_passes(), windowed.wavefront_windows() / 2);
                 EXPECT_GT(windowed.wavefront_descending_passes(), windowed.wavefront_windows() / 2);

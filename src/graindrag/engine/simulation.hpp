@@ -124,6 +124,12 @@ private:
                                       bool fused_first, double* max_speed2, bool* blow_up);
     void run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
                                        bool fused_first, double* max_speed2, bool* blow_up);
+    /// A pass's parts for one block: step `step` of the window kicks and drifts block b (after
+    /// the spills of the `reach` blocks below, or saving it at the window's first step), or
+    /// takes its forces.
+    void wavefront_kick_block(std::size_t step, std::size_t b, std::size_t reach, bool fused_first,
+                              double* max_speed2);
+    void wavefront_forces_of_block(std::size_t step, std::size_t b, bool first_front, bool* blow_up);
     /// Build the neighbour list at the current positions (and reset the displacement bound).
     void rebuild_list();
     /// displacement_bound_ after one more step whose fastest disk had |v|² = max_speed2.

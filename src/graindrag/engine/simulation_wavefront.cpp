@@ -109,68 +109,54 @@ std::size_t Simulation::wavefront_guarded_steps(double bound, double speed2, std
     return steps;
 }
 
+void Simulation::wavefront_kick_block(std::size_t step, std::size_t b, std::size_t reach, bool fused_first,
+                                      double* max_speed2) {
+    Disks& d = state_.disks;
+    const BlockRange& r = scratch_.ranges[b];
+    if (step == 0)
+        snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
+    else
+        add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
+    const double dt = params_.dt;
+    const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, 0.5 * dt,
+                                                  params_.basal_mu * params_.gravity, dt, step > 0 || fused_first);
+    if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;  // a NaN wins, as in the kernel's max
+}
+
+void Simulation::wavefront_forces_of_block(std::size_t step, std::size_t b, bool first_front, bool* blow_up) {
+    const BlockRange& r = scratch_.ranges[b];
+    if (step == 0) snapshot_.save_springs(list_, r.pair_begin, r.pair_end);
+    // A pass's first front finds the disks ahead and the springs in memory, as an ordinary step
+    // does; the later ones find them in the cache, where the prefetches only cost instructions.
+    disk_forces_of_block(params_, state_.box, state_.disks, list_, scratch_, b,
+                         first_front ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
+    blow_up[step] = blow_up[step] || scratch_.blocks[b].max_overlap > params_.max_overlap;
+}
+
 void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
                                               bool fused_first, double* max_speed2, bool* blow_up) {
-    Disks& d = state_.disks;
-    const std::vector<BlockRange>& ranges = scratch_.ranges;
-    const std::size_t n_blocks = ranges.size(), lag = reach;
-    const double dt = params_.dt, h = 0.5 * dt;
-    const double mu_b_g = params_.basal_mu * params_.gravity;
+    const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
     for (std::size_t t = 0; t < n_sweeps; ++t) {
         for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {  // the steps in order
-            const std::size_t step = first + k;                   // in the window
             const std::size_t b = t - k * lag;
-            if (b < n_blocks) {
-                const BlockRange& r = ranges[b];
-                if (step == 0)
-                    snapshot_.save_disks(d, r.row_begin, r.row_end);  // the forces of before: complete
-                else
-                    add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
-                const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
-                                                              mu_b_g, dt, step > 0 || fused_first);
-                if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;  // a NaN wins, as in the kernel's max
-            }
-            if (b >= reach && b - reach < n_blocks) {
-                const std::size_t f = b - reach;
-                if (step == 0) snapshot_.save_springs(list_, ranges[f].pair_begin, ranges[f].pair_end);
-                // A pass's first front finds the disks ahead and the springs in memory, as
-                // an ordinary step does; the later ones find them in the cache, where the
-                // prefetches only cost instructions.
-                disk_forces_of_block(params_, state_.box, d, list_, scratch_, f,
-                                     k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
-                blow_up[step] = blow_up[step] || scratch_.blocks[f].max_overlap > params_.max_overlap;
-            }
+            if (b < n_blocks) wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
+            if (b >= reach && b - reach < n_blocks) wavefront_forces_of_block(first + k, b - reach, k == 0, blow_up);
         }
     }
 }
 
 void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
                                                bool fused_first, double* max_speed2, bool* blow_up) {
-    Disks& d = state_.disks;
-    const std::vector<BlockRange>& ranges = scratch_.ranges;
-    const std::size_t n_blocks = ranges.size(), lag = reach;
-    const double dt = params_.dt, h = 0.5 * dt;
-    const double mu_b_g = params_.basal_mu * params_.gravity;
+    const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + (steps - 1) * lag;
     for (std::size_t t = 0; t < n_sweeps; ++t) {
         for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {
-            const std::size_t step = first + k;
-            const std::size_t s = t - k * lag;  // blocks from the top
-            if (s >= n_blocks) continue;
-            const std::size_t b = n_blocks - 1 - s;
-            const BlockRange& r = ranges[b];
-            if (step == 0)
-                snapshot_.save_disks(d, r.row_begin, r.row_end);
-            else
-                add_block_spills(d, scratch_, b >= reach ? b - reach : 0, b, r.row_begin, r.row_end);
-            const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, h,
-                                                          mu_b_g, dt, step > 0 || fused_first);
-            if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;
-            if (step == 0) snapshot_.save_springs(list_, r.pair_begin, r.pair_end);
-            disk_forces_of_block(params_, state_.box, d, list_, scratch_, b,
-                                 k == 0 ? BlockPrefetch::by_bed_size : BlockPrefetch::none);
-            blow_up[step] = blow_up[step] || scratch_.blocks[b].max_overlap > params_.max_overlap;
+            const std::size_t from_top = t - k * lag;
+            if (from_top >= n_blocks) continue;
+            const std::size_t b = n_blocks - 1 - from_top;
+            wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
+            wavefront_forces_of_block(first + k, b, k == 0, blow_up);
         }
     }
 }
@@ -221,8 +207,9 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     clear_fixed_forces(d);  // their spills are added once, by finish_forces after the window
     scratch_.first_block.clear();
     // The window's steps in passes of up to `fronts` steps; the state at the window's start is
-    // saved by its first step. In a pass, at sweep t, step k kicks and drifts block t − kL, then
-    // takes the forces of block t − kL − L. A pass's first step finds the spills of the step
+    // saved by its first step. In an ascending pass, at sweep t, step k kicks and drifts block
+    // t − kL, then takes the forces of block t − kL − L; in a descending one it does both for
+    // block B − 1 − (t − kL) (see the header). A pass's first step finds the spills of the step
     // before complete (the previous pass has ended), as its later steps find theirs. After each
     // pass, run()'s decisions for its steps, from their max |v|: the list must have stayed
     // valid (by the bound, without the exact displacement, which the window did not take) and
@@ -234,7 +221,9 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     // Passes alternate in direction, each starting where the last pass over the bed ended (a
     // window's first pass: where an ordinary step or the last window ended), so that what the
     // last fronts left in the cache is what the next pass's first front reads first.
-    bool descending = !(wavefront_last_step_ == state_.step && !wavefront_last_descending_);
+    // After an ordinary step (or a rebuild), which ends at the top block: descending. After a
+    // window that ended at this step: the other way from its last pass.
+    bool descending = !(wavefront_last_step_ == state_.step && wavefront_last_descending_);
     while (steps > 0) {
         const std::size_t first = depth;
         if (descending)
