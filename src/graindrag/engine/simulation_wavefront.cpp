@@ -190,10 +190,10 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         max_steps, wavefront_depth_ > 0 ? wavefront_depth_ : wavefront_auto_fronts(reach)));
     const std::size_t max_depth =
         static_cast<std::size_t>(std::min<std::uint64_t>(max_steps, fronts * wavefront_passes_));
+    wavefront_fronts_ = fronts;
     // The guard: the bound grown at twice (wavefront_guard_) the last step's fastest disk must
     // stay clear of the skin for all the pass's steps; near a rebuild the pass is shortened to
     // the steps for which it does.
-    wavefront_fronts_ = fronts;
     std::size_t steps = wavefront_guarded_steps(displacement_bound_, last_max_speed2_, fronts);
     if (steps < 2) return 0;
     // Fronts that do not overlap save nothing (the steps follow each other, block by block):
@@ -218,11 +218,10 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     double bound = displacement_bound_;
     bool undo = false;
     std::size_t depth = 0;  // the window's steps so far
-    // Passes alternate in direction, each starting where the last pass over the bed ended (a
-    // window's first pass: where an ordinary step or the last window ended), so that what the
-    // last fronts left in the cache is what the next pass's first front reads first.
-    // After an ordinary step (or a rebuild), which ends at the top block: descending. After a
-    // window that ended at this step: the other way from its last pass.
+    // Passes alternate in direction, each starting where the last sweep over the bed ended, so
+    // that the next pass's first front reads first what is still in the cache: after an
+    // ordinary step or a rebuild (which end at the top block) descending, after a window that
+    // ended at this step the other way from its last pass.
     bool descending = !(wavefront_last_step_ == state_.step && wavefront_last_descending_);
     while (steps > 0) {
         const std::size_t first = depth;
