@@ -269,6 +269,9 @@ void fill_run(const Getter& g, RunConfig& c) {
     if (c.wavefront_passes > engine::Simulation::wavefront_max_passes)
         bad("run.wavefront_passes", fmt::format("{}", c.wavefront_passes),
             fmt::format("must be in [0, {}] (0 = auto)", engine::Simulation::wavefront_max_passes));
+    c.wavefront_cache_mib = static_cast<std::size_t>(count(g, "run", "wavefront_cache_mib", 1));
+    if (c.wavefront_cache_mib > 4096)
+        bad("run.wavefront_cache_mib", fmt::format("{}", c.wavefront_cache_mib), "must be in [1, 4096] [MiB]");
     c.engine.max_overlap = g.num("run", "max_overlap");
     if (!(c.engine.max_overlap > 0.0 && c.engine.max_overlap < 1.0))
         bad("run.max_overlap", fmt::format("{}", c.engine.max_overlap), "must be in (0, 1)");

@@ -54,6 +54,7 @@ struct RunConfig {
     int threads = 0;
     std::size_t wavefront_steps = 0;  ///< run.wavefront_steps (Simulation::set_wavefront_depth)
     std::size_t wavefront_passes = 0;  ///< run.wavefront_passes (Simulation::set_wavefront_passes)
+    std::size_t wavefront_cache_mib = 7;  ///< run.wavefront_cache_mib (Simulation::set_wavefront_cache_budget)
     std::string resolved_toml;  ///< every key with its final value, for the run directory
 };
 

@@ -262,9 +262,15 @@ TEST(Wavefront, AutoDepthKeepsTheFrontsBlocksWithinTheCacheBudget) {
     EXPECT_EQ(sim.wavefront_auto_fronts(1), Simulation::wavefront_max_depth);
     const std::size_t at_two = sim.wavefront_auto_fronts(2), at_three = sim.wavefront_auto_fronts(3);
     EXPECT_LT(at_two, Simulation::wavefront_max_depth);
-    EXPECT_GE(at_two, at_three);
     EXPECT_GT(at_two, at_three) << "three blocks of reach leave room for fewer fronts than two";
     EXPECT_EQ(sim.wavefront_auto_fronts(100), Simulation::wavefront_auto_depth);
+    // A smaller cache: fewer fronts for the same blocks, down to the minimum.
+    sim.set_wavefront_cache_budget(Simulation::wavefront_default_cache_budget / 2);
+    EXPECT_LT(sim.wavefront_auto_fronts(1), Simulation::wavefront_max_depth);
+    EXPECT_GT(sim.wavefront_auto_fronts(1), Simulation::wavefront_auto_depth);
+    sim.set_wavefront_cache_budget(std::size_t{1} << 20);
+    EXPECT_EQ(sim.wavefront_auto_fronts(1), Simulation::wavefront_auto_depth);
+    EXPECT_THROW(sim.set_wavefront_cache_budget(0), graindrag::ConfigError);
 }
 
 // The depth by hand and automatic: on for large beds without intruder, off with one.

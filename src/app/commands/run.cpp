@@ -205,6 +205,7 @@ int run_command(const RunOptions& opt) {
     engine::Simulation sim(cfg.engine, std::move(state));
     sim.set_wavefront_depth(cfg.wavefront_steps);
     sim.set_wavefront_passes(cfg.wavefront_passes);
+    sim.set_wavefront_cache_budget(cfg.wavefront_cache_mib << 20);
     if (sim.state().step > cfg.steps)
         throw ConfigError(fmt::format("time.steps = {}: the checkpoint is already at step {}", cfg.steps, sim.state().step));
     std::optional<FieldSampler> fields;  // coarse-grained fields, [fields] enabled

@@ -61,7 +61,7 @@ public:
     /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): on one
     /// thread, in a bed without intruder, run() advances up to this many steps in one pass over
     /// the bed. 0 (the default): auto, from N = wavefront_min_disks on, as many steps as keep
-    /// the fronts' blocks within wavefront_cache_budget, wavefront_auto_depth to
+    /// the fronts' blocks within the cache budget, wavefront_auto_depth to
     /// wavefront_max_depth; 1: never; at most wavefront_max_depth (else ConfigError). Results
     /// do not change.
     void set_wavefront_depth(std::size_t depth);
@@ -71,6 +71,10 @@ public:
     /// 0 … wavefront_max_passes (else ConfigError); 0 (the default): wavefront_auto_passes.
     /// Results do not change.
     void set_wavefront_passes(std::size_t passes);
+    /// The bytes of the blocks between a pass's first and last fronts that auto depth keeps
+    /// within (the L3 cache one core can use; wavefront_default_cache_budget); > 0, else
+    /// ConfigError. Results do not change.
+    void set_wavefront_cache_budget(std::size_t bytes);
     /// The window's guard: a pass takes only the steps for which the displacement bound, grown
     /// at `speed_factor` × the last step's max |v| (default 2), stays clear of the skin (a
     /// window starts only if its first pass gets 2). Below 1 windows are undone often (tests
@@ -82,7 +86,7 @@ public:
     /// The depth (steps per pass) of the last window tried; 0 before any.
     [[nodiscard]] std::size_t wavefront_fronts() const { return wavefront_fronts_; }
     /// Auto depth for a reach of `reach` blocks, from the bed's current blocks and list: the
-    /// fronts' blocks (reach × fronts of them) within wavefront_cache_budget.
+    /// fronts' blocks (reach × fronts of them) within the cache budget.
     [[nodiscard]] std::size_t wavefront_auto_fronts(std::size_t reach) const;
     /// Windows run to the end and windows undone (a step in them might have needed a rebuild,
     /// by the displacement bound, or blew up).
@@ -101,10 +105,9 @@ public:
     static constexpr std::size_t wavefront_max_passes = 16;
     static constexpr std::size_t wavefront_auto_passes = 8;
     static constexpr std::size_t wavefront_min_disks = 65536;
-    /// The bytes of the blocks between a pass's first and last fronts that auto depth keeps
-    /// within: 7 MiB, below the 8–16 MB of L3 cache that one core of the development VM
-    /// streams from at L3 speed (docs/performance.md, session 16).
-    static constexpr std::size_t wavefront_cache_budget = std::size_t{7} << 20;
+    /// The default of set_wavefront_cache_budget: 7 MiB, below the 8–16 MB of L3 cache that one
+    /// core of the development VM streams from at L3 speed (docs/performance.md, session 16).
+    static constexpr std::size_t wavefront_default_cache_budget = std::size_t{7} << 20;
 
 private:
     /// Steps [0, max_steps) of run() on a team of threads; returns how many it completed.
@@ -169,6 +172,7 @@ private:
     double wavefront_guard_ = 2.0;           ///< set_wavefront_guard
     std::size_t wavefront_reach_ = 0;        ///< blocks ahead of a block that its pairs reach
     std::size_t wavefront_fronts_ = 0;       ///< depth of the last window tried
+    std::size_t wavefront_cache_budget_ = wavefront_default_cache_budget;  ///< set_wavefront_cache_budget
     std::size_t wavefront_reach_build_ = ~std::size_t{0};  ///< list build it was found for
     std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0, wavefront_window_steps_ = 0;
     std::uint64_t wavefront_undone_steps_ = 0;

@@ -86,6 +86,11 @@ void Simulation::set_wavefront_passes(std::size_t passes) {
     wavefront_passes_ = passes == 0 ? wavefront_auto_passes : passes;
 }
 
+void Simulation::set_wavefront_cache_budget(std::size_t bytes) {
+    if (bytes == 0) throw ConfigError("wavefront cache budget 0 bytes: must be > 0");
+    wavefront_cache_budget_ = bytes;
+}
+
 void Simulation::set_wavefront_guard(double speed_factor) {
     if (!(speed_factor >= 0.0) || !std::isfinite(speed_factor))
         throw ConfigError(fmt::format("wavefront guard {}: must be a finite factor >= 0", speed_factor));
@@ -170,7 +175,7 @@ std::size_t Simulation::wavefront_auto_fronts(std::size_t reach) const {
     const std::size_t n_blocks = std::max<std::size_t>(scratch_.ranges.size(), 1);
     const std::size_t block_bytes = (d.n_mobile * bytes_per_row + list_.pairs.size() * bytes_per_pair) / n_blocks;
     const std::size_t footprint = std::max<std::size_t>(reach, 1) * std::max<std::size_t>(block_bytes, 1);
-    return std::clamp(wavefront_cache_budget / footprint, wavefront_auto_depth, wavefront_max_depth);
+    return std::clamp(wavefront_cache_budget_ / footprint, wavefront_auto_depth, wavefront_max_depth);
 }
 
 std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {

@@ -75,4 +75,10 @@ TEST(Config, ErrorsNameKeyValueRangeAndOrigin) {
     EXPECT_NE(p.find("run.wavefront_passes = 17"), std::string::npos) << p;
     EXPECT_NE(p.find("[0, 16]"), std::string::npos) << p;
     EXPECT_EQ(load_config(std::nullopt, {"run.wavefront_passes=3"}).wavefront_passes, 3u);
+    EXPECT_EQ(load_config(std::nullopt, {}).wavefront_cache_mib, 7u);
+    EXPECT_EQ(load_config(std::nullopt, {"run.wavefront_cache_mib=32"}).wavefront_cache_mib, 32u);
+    EXPECT_NE(error_of(std::nullopt, {"run.wavefront_cache_mib=0"}).find("run.wavefront_cache_mib"), std::string::npos);
+    const auto m = error_of(std::nullopt, {"run.wavefront_cache_mib=5000"});
+    EXPECT_NE(m.find("run.wavefront_cache_mib = 5000"), std::string::npos) << m;
+    EXPECT_NE(m.find("[1, 4096]"), std::string::npos) << m;
 }
