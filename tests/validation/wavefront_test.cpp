@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #ifdef GRAINDRAG_OPENMP
 #include <omp.h>
@@ -31,6 +32,19 @@ public:
     ~OneThread() { omp_set_num_threads(saved_); }
 private:
     int saved_;
+#endif
+};
+
+/// A team of `n` threads for the time loop, the thread count restored after.
+class Threads {
+public:
+#ifdef GRAINDRAG_OPENMP
+    explicit Threads(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }
+    ~Threads() { omp_set_num_threads(saved_); }
+private:
+    int saved_;
+#else
+    explicit Threads(int) {}
 #endif
 };
 
@@ -231,6 +245,60 @@ TEST(Wavefront, PairsReachingTwoBlocksAheadGiveTheOrdinaryTrajectory) {
         }
         expect_identical(windowed.state(), ordinary.state());
         expect_same_springs(windowed, ordinary);
+    }
+}
+
+// On a team of threads each thread runs its share of every pass's steps, waiting on the
+// thread of the step before: the trajectory is the one thread's, bit for bit, in both
+// directions over the blocks, periodic and between walls, with pairs reaching one and two
+// blocks ahead, for teams of 2 and 3 (more threads than this machine's cores), and with
+// windows undone.
+TEST(Wavefront, TeamsOfThreadsGiveTheOneThreadTrajectory) {
+#ifndef GRAINDRAG_OPENMP
+    GTEST_SKIP() << "built without OpenMP";
+#endif
+    State narrow = build_packed_state(SystemParams{.n_grains = 8400, .aspect_ratio = 50.0, .periodic_y = true},
+                                      IntruderParams{.present = false},
+                                      PackingParams{.seed = 3, .velocity_spread = 0.02});
+    support::dilate(narrow, 1.01);
+    struct Case {
+        const char* bed;
+        State start;
+        std::size_t depth, passes;
+        double guard;
+        int threads;
+    };
+    const std::vector<Case> cases = {
+        {"periodic", gas(true), 2, 1, 2.0, 2},  {"periodic", gas(true), 3, 8, 2.0, 2},
+        {"periodic", gas(true), 8, 8, 2.0, 2},  {"periodic", gas(true), 8, 8, 2.0, 3},
+        {"walls", gas(false), 3, 8, 2.0, 2},    {"walls", gas(false), 8, 1, 2.0, 3},
+        {"narrow", narrow, 3, 4, 2.0, 2},       {"periodic, undone", gas(true), 4, 4, 0.0, 2},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(fmt::format("{} bed, depth {}, passes {}, guard {}, {} threads", c.bed, c.depth, c.passes,
+                                 c.guard, c.threads));
+        std::unique_ptr<Simulation> one;
+        {
+            const OneThread one_thread;
+            one = run_with_depth(c.start, 1, 300);
+        }
+        const Threads team(c.threads);
+        Simulation windowed(model(), c.start);
+        windowed.set_wavefront_depth(c.depth);
+        windowed.set_wavefront_passes(c.passes);
+        windowed.set_wavefront_guard(c.guard);
+        for (int chunk = 0; chunk < 3; ++chunk) windowed.run(100);
+        EXPECT_GT(windowed.wavefront_window_steps(), 100u) << "most steps should run in windows";
+        EXPECT_GT(windowed.wavefront_ascending_passes(), 0u);
+        EXPECT_GT(windowed.wavefront_descending_passes(), 0u);
+        if (c.guard == 0.0) {
+            EXPECT_GE(windowed.wavefront_rollbacks(), 2u) << "the test should undo windows";
+        }
+        EXPECT_EQ(windowed.neighbor_list().rebuild_count, one->neighbor_list().rebuild_count);
+        EXPECT_EQ(windowed.last_force_stats().n_contacts, one->last_force_stats().n_contacts);
+        EXPECT_EQ(windowed.last_force_stats().max_overlap, one->last_force_stats().max_overlap);
+        expect_identical(windowed.state(), one->state());
+        expect_same_springs(windowed, *one);
     }
 }
 

@@ -65,15 +65,19 @@ void Simulation::run(std::uint64_t n_steps) {
     for (std::uint64_t s = 0; s < n_steps;) {
         const bool fused = s > 0;
         const bool team_path = kick_drift_has_team_path(d, list_.reference_positions());
-        if (team_path && team_size_for(d.size()) > 1) {
-            s += run_team_steps(n_steps - s, fused);  // as many steps as one team can take
-            continue;
-        }
-        if (team_path && wavefront_cooldown_ == 0 && wavefront_depth() > 1)
+        const bool windows = team_path && wavefront_depth() > 1;
+        if (windows && wavefront_cooldown_ == 0)
             if (const std::uint64_t done = run_wavefront_steps(n_steps - s, fused)) {
                 s += done;
                 continue;
             }
+        if (team_path && team_size_for(d.size()) > 1) {
+            // As many steps as one team can take; between windows one, so the next can start.
+            const std::uint64_t done = run_team_steps(windows ? 1 : n_steps - s, fused);
+            s += done;
+            wavefront_cooldown_ -= std::min<std::size_t>(wavefront_cooldown_, done);
+            continue;
+        }
         if (wavefront_cooldown_ > 0) --wavefront_cooldown_;
         ++s;
         if (fused) kick_intruder(state_.intruder, h);  // the closing kick of step s − 1

@@ -2,6 +2,7 @@
 // The time loop: neighbour list upkeep, force evaluation, integration, health checks (engine).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -20,6 +21,13 @@ struct Observables {
     double rotational_energy = 0.0;  ///< rotational part                                [k_n d²]
     double max_overlap = 0.0;        ///< of the last force evaluation                   [d]
     std::size_t n_contacts = 0;      ///< touching disk–disk pairs
+};
+
+/// How far one step of a wavefront pass has taken its forces (blocks, from the pass's first
+/// block on), on a cache line of its own: written by the thread that runs the step, read by
+/// the one that runs the next (simulation_wavefront.cpp).
+struct alignas(64) WavefrontProgress {
+    std::atomic<std::size_t> blocks{0};
 };
 
 /// Owns the state and advances it with velocity Verlet (forces from positions r(t+dt) and
@@ -58,10 +66,11 @@ public:
     /// benchmarks): thread t takes [first_block[t], first_block[t + 1]). Results do not change.
     void pin_team_split(std::vector<std::size_t> first_block);
 
-    /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): on one
-    /// thread, in a bed without intruder, run() advances up to this many steps in one pass over
-    /// the bed. 0 (the default): auto, from N = wavefront_min_disks on, as many steps as keep
-    /// the fronts' blocks within the cache budget, wavefront_auto_depth to
+    /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): in a bed
+    /// without intruder, run() advances up to this many steps in one pass over the bed (on a
+    /// team of T threads, thread t runs the t-th T-th of the pass's steps). 0 (the default):
+    /// auto, from N = wavefront_min_disks on (wavefront_min_disks_team on a team), as many
+    /// steps as keep the fronts' blocks within the cache budget, wavefront_auto_depth to
     /// wavefront_max_depth; 1: never; at most wavefront_max_depth (else ConfigError). Results
     /// do not change.
     void set_wavefront_depth(std::size_t depth);
@@ -105,6 +114,10 @@ public:
     static constexpr std::size_t wavefront_max_passes = 16;
     static constexpr std::size_t wavefront_auto_passes = 8;
     static constexpr std::size_t wavefront_min_disks = 65536;
+    /// Auto's threshold on a team of threads: at N = 1.6·10⁵ the team's ordinary step was
+    /// faster (164–216 against 152–158 M particle-steps/s on 2 threads), from 3.2·10⁵ on the
+    /// windows (148–156 against 99–115; docs/performance.md, session 18).
+    static constexpr std::size_t wavefront_min_disks_team = 262144;
     /// The default of set_wavefront_cache_budget: 7 MiB, below the 8–16 MB of L3 cache that one
     /// core of the development VM streams from at L3 speed (docs/performance.md, session 16).
     static constexpr std::size_t wavefront_default_cache_budget = std::size_t{7} << 20;
@@ -127,11 +140,18 @@ private:
     /// its least, wavefront_auto_depth (wavefront_auto_fronts then sets it per window).
     [[nodiscard]] std::size_t wavefront_depth() const;
     /// One pass of a window: `steps` steps (the window's first..first + steps − 1) over the
-    /// force blocks in ascending or descending order (simulation_wavefront.cpp).
+    /// force blocks in ascending or descending order (simulation_wavefront.cpp), on the whole
+    /// team of threads that run_wavefront_steps found: each runs its share of the steps.
+    void run_wavefront_pass(bool descending, std::size_t first, std::size_t steps, std::size_t reach,
+                            bool fused_first, double* max_speed2, bool* blow_up);
+    /// The steps tid, tid + n_threads, … of such a pass, in the one-thread order of the sweeps;
+    /// `progress` (one per step; none on one thread) says how far each step's forces are.
     void run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
-                                      bool fused_first, double* max_speed2, bool* blow_up);
+                                      bool fused_first, double* max_speed2, bool* blow_up,
+                                      WavefrontProgress* progress, std::size_t tid, std::size_t n_threads);
     void run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
-                                       bool fused_first, double* max_speed2, bool* blow_up);
+                                       bool fused_first, double* max_speed2, bool* blow_up,
+                                       WavefrontProgress* progress, std::size_t tid, std::size_t n_threads);
     /// A pass's parts for one block: step `step` of the window kicks and drifts block b (after
     /// the spills of the `reach` blocks below, or saving it at the window's first step), or
     /// takes its forces.

@@ -39,11 +39,25 @@
 // replays run()'s decisions from its steps' max |v|: if a step would have needed a rebuild
 // (or its forces blew up) the window is undone and its steps are taken the ordinary way. The
 // snapshot costs a stream to memory; several passes share one.
+//
+// On a team of threads. Thread t of T runs the steps t, t + T, … of each pass, each in the
+// order above, so that the fronts stay together and share the cache. Before step k kicks block
+// b it waits (spinning) until step k − 1, on another thread, has taken the forces that the
+// one-thread order would have taken before that moment: ascending, those of blocks 0 … b;
+// descending, those of blocks B − 1 … b − L. That is all the order above relies on: step k − 1
+// then neither needs block b's positions of before nor adds to its loads or spills, and step
+// k + 1, waiting in the same way on step k, does not touch what step k still reads. Every
+// addition is again the ordinary step's, in the same order: the trajectory is the same, bit
+// for bit, on any number of threads (tested).
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 
 #include <fmt/format.h>
+#ifdef GRAINDRAG_OPENMP
+#include <omp.h>
+#endif
 
 #include "graindrag/core/error.hpp"
 #include "graindrag/engine/integrator.hpp"
@@ -73,6 +87,22 @@ std::size_t partner_block_reach(const NeighborList& list, const std::vector<Bloc
     return reach;
 }
 
+/// Wait until `progress` reaches `blocks` (another thread's step publishes it with release
+/// after each block's forces; the acquire here makes those forces visible).
+/// Spins a while, then yields: with more threads than free cores the step waited for needs
+/// the core.
+void wait_for(const WavefrontProgress& progress, std::size_t blocks) {
+    for (std::size_t spins = 0; progress.blocks.load(std::memory_order_acquire) < blocks; ++spins) {
+        if (spins >= 4096) {
+            std::this_thread::yield();
+            continue;
+        }
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+    }
+}
+
 }  // namespace
 
 void Simulation::set_wavefront_depth(std::size_t depth) {
@@ -99,9 +129,11 @@ void Simulation::set_wavefront_guard(double speed_factor) {
 }
 
 std::size_t Simulation::wavefront_depth() const {
-    if (state_.intruder.present || team_size_for(state_.disks.size()) > 1) return 1;
+    if (state_.intruder.present) return 1;
     if (wavefront_depth_ > 0) return wavefront_depth_;
-    return state_.disks.n_mobile >= wavefront_min_disks ? wavefront_auto_depth : 1;
+    const std::size_t from =
+        team_size_for(state_.disks.size()) > 1 ? wavefront_min_disks_team : wavefront_min_disks;
+    return state_.disks.n_mobile >= from ? wavefront_auto_depth : 1;
 }
 
 std::size_t Simulation::wavefront_guarded_steps(double bound, double speed2, std::size_t most) const {
@@ -146,30 +178,69 @@ void Simulation::wavefront_forces_of_block(std::size_t step, std::size_t b, bool
 }
 
 void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
-                                              bool fused_first, double* max_speed2, bool* blow_up) {
+                                              bool fused_first, double* max_speed2, bool* blow_up,
+                                              WavefrontProgress* progress, std::size_t tid, std::size_t n_threads) {
     const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
+    const std::size_t k_begin = steps * tid / n_threads, k_end = steps * (tid + 1) / n_threads;
     for (std::size_t t = 0; t < n_sweeps; ++t) {
-        for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {  // the steps in order
+        for (std::size_t k = k_begin; k < k_end && k * lag <= t; ++k) {  // the steps in order
             const std::size_t b = t - k * lag;
-            if (b < n_blocks) wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
-            if (b >= reach && b - reach < n_blocks) wavefront_forces_of_block(first + k, b - reach, k == 0, blow_up);
+            if (b < n_blocks) {
+                if (k == k_begin && k > 0) wait_for(progress[k - 1], b + 1);  // its forces of 0 … b
+                wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
+            }
+            if (b >= reach && b - reach < n_blocks) {
+                wavefront_forces_of_block(first + k, b - reach, k == 0, blow_up);
+                if (k + 1 == k_end && k_end < steps) progress[k].blocks.store(b - reach + 1, std::memory_order_release);
+            }
         }
     }
 }
 
 void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
-                                               bool fused_first, double* max_speed2, bool* blow_up) {
+                                               bool fused_first, double* max_speed2, bool* blow_up,
+                                               WavefrontProgress* progress, std::size_t tid,
+                                               std::size_t n_threads) {
     const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + (steps - 1) * lag;
+    const std::size_t k_begin = steps * tid / n_threads, k_end = steps * (tid + 1) / n_threads;
     for (std::size_t t = 0; t < n_sweeps; ++t) {
-        for (std::size_t k = 0; k < steps && k * lag <= t; ++k) {
+        for (std::size_t k = k_begin; k < k_end && k * lag <= t; ++k) {
             const std::size_t from_top = t - k * lag;
             if (from_top >= n_blocks) continue;
             const std::size_t b = n_blocks - 1 - from_top;
+            // Step k − 1's forces of B − 1 … b − L (of all blocks near the bottom), counted from the top.
+            if (k == k_begin && k > 0) wait_for(progress[k - 1], n_blocks - (b >= lag ? b - lag : 0));
             wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
             wavefront_forces_of_block(first + k, b, k == 0, blow_up);
+            if (k + 1 == k_end && k_end < steps) progress[k].blocks.store(from_top + 1, std::memory_order_release);
         }
+    }
+}
+
+void Simulation::run_wavefront_pass(bool descending, std::size_t first, std::size_t steps, std::size_t reach,
+                                    bool fused_first, double* max_speed2, bool* blow_up) {
+    const auto pass = [&](WavefrontProgress* progress, std::size_t tid, std::size_t n_threads) {
+        if (descending)
+            run_wavefront_pass_descending(first, steps, reach, fused_first, max_speed2, blow_up, progress, tid,
+                                          n_threads);
+        else
+            run_wavefront_pass_ascending(first, steps, reach, fused_first, max_speed2, blow_up, progress, tid,
+                                         n_threads);
+    };
+    const std::size_t n_team = std::min(team_size_for(state_.disks.size()), steps);
+    if (n_team < 2) {
+        pass(nullptr, 0, 1);
+        return;
+    }
+    std::array<WavefrontProgress, wavefront_max_depth> progress;
+#ifdef GRAINDRAG_OPENMP
+#pragma omp parallel num_threads(static_cast<int>(n_team))
+#endif
+    {
+        // The team may be smaller than asked for: the steps are dealt among those there are.
+        pass(progress.data(), static_cast<std::size_t>(thread_index()), static_cast<std::size_t>(team_size()));
     }
 }
 
@@ -245,10 +316,7 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     bool descending = !(wavefront_last_step_ == state_.step && wavefront_last_descending_);
     while (steps > 0) {
         const std::size_t first = depth;
-        if (descending)
-            run_wavefront_pass_descending(first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
-        else
-            run_wavefront_pass_ascending(first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
+        run_wavefront_pass(descending, first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
         ++(descending ? wavefront_descending_passes_ : wavefront_ascending_passes_);
         wavefront_last_descending_ = descending;
         descending = !descending;
