@@ -53,6 +53,7 @@
 #include <array>
 #include <cmath>
 #include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 #ifdef GRAINDRAG_OPENMP
@@ -101,6 +102,23 @@ void wait_for(const WavefrontProgress& progress, std::size_t blocks) {
         __builtin_ia32_pause();
 #endif
     }
+}
+
+/// Thread tid's steps [begin, end) of a pass of `steps` on a team of n_threads (at most
+/// `steps`): consecutive steps, so that a block goes from one step to the next in its thread's
+/// cache, with one hand-over per block between threads. The first front, which reads the bed
+/// from memory, counts as 2.4 later ones (its time at N = 10⁶, docs/performance.md, session
+/// 17): the first thread takes fewer steps.
+std::pair<std::size_t, std::size_t> pass_share(std::size_t steps, std::size_t tid, std::size_t n_threads) {
+    if (n_threads < 2) return {0, steps};
+    constexpr double first_front = 2.4;
+    const double balanced = (static_cast<double>(steps) + first_front - 1.0) / static_cast<double>(n_threads) -
+                            (first_front - 1.0);
+    const auto n_first = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(0.0, std::round(balanced))), 1,
+                                                 steps - (n_threads - 1));
+    if (tid == 0) return {0, n_first};
+    const std::size_t rest = steps - n_first;
+    return {n_first + rest * (tid - 1) / (n_threads - 1), n_first + rest * tid / (n_threads - 1)};
 }
 
 }  // namespace
@@ -182,7 +200,7 @@ void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t ste
                                               WavefrontProgress* progress, std::size_t tid, std::size_t n_threads) {
     const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
-    const std::size_t k_begin = steps * tid / n_threads, k_end = steps * (tid + 1) / n_threads;
+    const auto [k_begin, k_end] = pass_share(steps, tid, n_threads);
     for (std::size_t t = 0; t < n_sweeps; ++t) {
         for (std::size_t k = k_begin; k < k_end && k * lag <= t; ++k) {  // the steps in order
             const std::size_t b = t - k * lag;
@@ -204,7 +222,7 @@ void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t st
                                                std::size_t n_threads) {
     const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + (steps - 1) * lag;
-    const std::size_t k_begin = steps * tid / n_threads, k_end = steps * (tid + 1) / n_threads;
+    const auto [k_begin, k_end] = pass_share(steps, tid, n_threads);
     for (std::size_t t = 0; t < n_sweeps; ++t) {
         for (std::size_t k = k_begin; k < k_end && k * lag <= t; ++k) {
             const std::size_t from_top = t - k * lag;
