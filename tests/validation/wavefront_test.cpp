@@ -24,7 +24,7 @@ using namespace graindrag;
 using namespace graindrag::engine;
 
 namespace {
-/// The time loop on one thread (the wavefront's only case), the thread count restored after.
+/// The time loop on one thread, the thread count restored after.
 class OneThread {
 public:
 #ifdef GRAINDRAG_OPENMP
@@ -248,11 +248,11 @@ TEST(Wavefront, PairsReachingTwoBlocksAheadGiveTheOrdinaryTrajectory) {
     }
 }
 
-// On a team of threads each thread runs its share of every pass's steps, waiting on the
-// thread of the step before: the trajectory is the one thread's, bit for bit, in both
-// directions over the blocks, periodic and between walls, with pairs reaching one and two
-// blocks ahead, for teams of 2 and 3 (more threads than this machine's cores), and with
-// windows undone.
+// On a team of threads each thread runs a run of consecutive steps of every pass, its first
+// step waiting on the previous thread's last: the trajectory is the one thread's, bit for bit,
+// in both directions over the blocks, periodic and between walls, with pairs reaching no
+// block, one and two blocks ahead, for teams of 2 and 3 (more threads than the development
+// VM's 2 cores), and with windows undone.
 TEST(Wavefront, TeamsOfThreadsGiveTheOneThreadTrajectory) {
 #ifndef GRAINDRAG_OPENMP
     GTEST_SKIP() << "built without OpenMP";
@@ -261,44 +261,57 @@ TEST(Wavefront, TeamsOfThreadsGiveTheOneThreadTrajectory) {
                                       IntruderParams{.present = false},
                                       PackingParams{.seed = 3, .velocity_spread = 0.02});
     support::dilate(narrow, 1.01);
-    struct Case {
-        const char* bed;
-        State start;
+    State one_block = build_packed_state(SystemParams{.n_grains = 3000, .periodic_y = true},
+                                         IntruderParams{.present = false},
+                                         PackingParams{.seed = 5, .velocity_spread = 0.02});
+    support::dilate(one_block, 1.01);
+    ASSERT_EQ(force_block_count(one_block.disks.n_mobile), 1u);
+    struct Run {
         std::size_t depth, passes;
         double guard;
         int threads;
     };
-    const std::vector<Case> cases = {
-        {"periodic", gas(true), 2, 1, 2.0, 2},  {"periodic", gas(true), 3, 8, 2.0, 2},
-        {"periodic", gas(true), 8, 8, 2.0, 2},  {"periodic", gas(true), 8, 8, 2.0, 3},
-        {"walls", gas(false), 3, 8, 2.0, 2},    {"walls", gas(false), 8, 1, 2.0, 3},
-        {"narrow", narrow, 3, 4, 2.0, 2},       {"periodic, undone", gas(true), 4, 4, 0.0, 2},
+    struct Bed {
+        const char* name;
+        State start;
+        std::size_t reach;  // blocks ahead that the pairs reach
+        std::vector<Run> runs;
     };
-    for (const Case& c : cases) {
-        SCOPED_TRACE(fmt::format("{} bed, depth {}, passes {}, guard {}, {} threads", c.bed, c.depth, c.passes,
-                                 c.guard, c.threads));
+    const std::vector<Bed> beds = {
+        {"periodic", gas(true), 1, {{2, 1, 2.0, 2}, {3, 8, 2.0, 2}, {8, 8, 2.0, 2}, {8, 8, 2.0, 3}, {4, 4, 0.0, 2}}},
+        {"walls", gas(false), 1, {{3, 8, 2.0, 2}, {8, 1, 2.0, 3}}},
+        {"narrow", narrow, 2, {{3, 4, 2.0, 2}}},
+        {"one block", one_block, 0, {{4, 2, 2.0, 2}}},
+    };
+    for (const Bed& bed : beds) {
         std::unique_ptr<Simulation> one;
         {
             const OneThread one_thread;
-            one = run_with_depth(c.start, 1, 300);
+            one = run_with_depth(bed.start, 1, 300);
         }
-        const Threads team(c.threads);
-        Simulation windowed(model(), c.start);
-        windowed.set_wavefront_depth(c.depth);
-        windowed.set_wavefront_passes(c.passes);
-        windowed.set_wavefront_guard(c.guard);
-        for (int chunk = 0; chunk < 3; ++chunk) windowed.run(100);
-        EXPECT_GT(windowed.wavefront_window_steps(), 100u) << "most steps should run in windows";
-        EXPECT_GT(windowed.wavefront_ascending_passes(), 0u);
-        EXPECT_GT(windowed.wavefront_descending_passes(), 0u);
-        if (c.guard == 0.0) {
-            EXPECT_GE(windowed.wavefront_rollbacks(), 2u) << "the test should undo windows";
+        for (const Run& r : bed.runs) {
+            SCOPED_TRACE(fmt::format("{} bed, depth {}, passes {}, guard {}, {} threads", bed.name, r.depth, r.passes,
+                                     r.guard, r.threads));
+            const Threads team(r.threads);
+            Simulation windowed(model(), bed.start);
+            windowed.set_wavefront_depth(r.depth);
+            windowed.set_wavefront_passes(r.passes);
+            windowed.set_wavefront_guard(r.guard);
+            for (int chunk = 0; chunk < 3; ++chunk) windowed.run(100);
+            EXPECT_EQ(windowed.wavefront_block_reach(), bed.reach);
+            EXPECT_GT(windowed.wavefront_window_steps(), 100u) << "most steps should run in windows";
+            EXPECT_GT(windowed.wavefront_team_passes(), windowed.wavefront_windows() / 2) << "passes on a team";
+            EXPECT_GT(windowed.wavefront_ascending_passes(), 0u);
+            EXPECT_GT(windowed.wavefront_descending_passes(), 0u);
+            if (r.guard == 0.0) {
+                EXPECT_GE(windowed.wavefront_rollbacks(), 2u) << "the test should undo windows";
+            }
+            EXPECT_EQ(windowed.neighbor_list().rebuild_count, one->neighbor_list().rebuild_count);
+            EXPECT_EQ(windowed.last_force_stats().n_contacts, one->last_force_stats().n_contacts);
+            EXPECT_EQ(windowed.last_force_stats().max_overlap, one->last_force_stats().max_overlap);
+            expect_identical(windowed.state(), one->state());
+            expect_same_springs(windowed, *one);
         }
-        EXPECT_EQ(windowed.neighbor_list().rebuild_count, one->neighbor_list().rebuild_count);
-        EXPECT_EQ(windowed.last_force_stats().n_contacts, one->last_force_stats().n_contacts);
-        EXPECT_EQ(windowed.last_force_stats().max_overlap, one->last_force_stats().max_overlap);
-        expect_identical(windowed.state(), one->state());
-        expect_same_springs(windowed, *one);
     }
 }
 

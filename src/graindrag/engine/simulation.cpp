@@ -72,8 +72,11 @@ void Simulation::run(std::uint64_t n_steps) {
                 continue;
             }
         if (team_path && team_size_for(d.size()) > 1) {
-            // As many steps as one team can take; between windows one, so the next can start.
-            const std::uint64_t done = run_team_steps(windows ? 1 : n_steps - s, fused);
+            // As many steps as one team can take; between windows those of the cooldown, or one,
+            // so that the next window can start.
+            const std::uint64_t most =
+                windows ? std::clamp<std::uint64_t>(wavefront_cooldown_, 1, n_steps - s) : n_steps - s;
+            const std::uint64_t done = run_team_steps(most, fused);
             s += done;
             wavefront_cooldown_ -= std::min<std::size_t>(wavefront_cooldown_, done);
             continue;
@@ -204,6 +207,10 @@ std::uint64_t Simulation::run_team_steps(std::uint64_t max_steps, bool fused_fir
                 for (std::size_t t = 0; t < n_threads; ++t) exact2 = std::max(exact2, thread_max[t].exact);
                 stale_now = list_.stale(exact2, d, state_.intruder);
                 grown = std::sqrt(exact2);
+#ifdef GRAINDRAG_OPENMP
+#pragma omp master
+#endif
+                exact_bound_step_ = state_.step;  // (a window at this step need not read it again)
             }
             if (stale_now) {
 #ifdef GRAINDRAG_OPENMP

@@ -68,7 +68,7 @@ public:
 
     /// Most steps of one wavefront pass (temporal blocking, simulation_wavefront.cpp): in a bed
     /// without intruder, run() advances up to this many steps in one pass over the bed (on a
-    /// team of T threads, thread t runs the t-th T-th of the pass's steps). 0 (the default):
+    /// team of threads, each thread a run of consecutive steps of the pass). 0 (the default):
     /// auto, from N = wavefront_min_disks on (wavefront_min_disks_team on a team), as many
     /// steps as keep the fronts' blocks within the cache budget, wavefront_auto_depth to
     /// wavefront_max_depth; 1: never; at most wavefront_max_depth (else ConfigError). Results
@@ -109,6 +109,8 @@ public:
     /// windows included): each pass goes the other way from the last sweep over the bed.
     [[nodiscard]] std::uint64_t wavefront_ascending_passes() const { return wavefront_ascending_passes_; }
     [[nodiscard]] std::uint64_t wavefront_descending_passes() const { return wavefront_descending_passes_; }
+    /// Of those, the passes run by a team of two or more threads.
+    [[nodiscard]] std::uint64_t wavefront_team_passes() const { return wavefront_team_passes_; }
     static constexpr std::size_t wavefront_max_depth = 16;
     static constexpr std::size_t wavefront_auto_depth = 8;
     static constexpr std::size_t wavefront_max_passes = 16;
@@ -141,18 +143,21 @@ private:
     /// its least, wavefront_auto_depth (wavefront_auto_fronts then sets it per window).
     [[nodiscard]] std::size_t wavefront_depth() const;
     /// One pass of a window: `steps` steps (the window's first..first + steps − 1) over the
-    /// force blocks in ascending or descending order (simulation_wavefront.cpp), on the whole
-    /// team of threads that run_wavefront_steps found: each runs its share of the steps.
+    /// force blocks in ascending or descending order (simulation_wavefront.cpp), on a team of
+    /// threads from N = min_disks_for_threads on: each thread runs a run of consecutive steps.
     void run_wavefront_pass(bool descending, std::size_t first, std::size_t steps, std::size_t reach,
                             bool fused_first, double* max_speed2, bool* blow_up);
-    /// The steps tid, tid + n_threads, … of such a pass, in the one-thread order of the sweeps;
-    /// `progress` (one per step; none on one thread) says how far each step's forces are.
+    /// Thread tid's run of such a pass's steps (pass_share), in the one-thread order of the
+    /// sweeps; `progress` (one per step; none on one thread) says how far each step's forces
+    /// are, `abort` that another thread of the team threw.
     void run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
                                       bool fused_first, double* max_speed2, bool* blow_up,
-                                      WavefrontProgress* progress, std::size_t tid, std::size_t n_threads);
+                                      WavefrontProgress* progress, const std::atomic<bool>* abort,
+                                      std::size_t tid, std::size_t n_threads);
     void run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
                                        bool fused_first, double* max_speed2, bool* blow_up,
-                                       WavefrontProgress* progress, std::size_t tid, std::size_t n_threads);
+                                       WavefrontProgress* progress, const std::atomic<bool>* abort,
+                                       std::size_t tid, std::size_t n_threads);
     /// A pass's parts for one block: step `step` of the window kicks and drifts block b (after
     /// the spills of the `reach` blocks below, or saving it at the window's first step), or
     /// takes its forces.
@@ -206,6 +211,7 @@ private:
     std::uint64_t wavefront_windows_ = 0, wavefront_rollbacks_ = 0, wavefront_window_steps_ = 0;
     std::uint64_t wavefront_undone_steps_ = 0;
     std::uint64_t wavefront_ascending_passes_ = 0, wavefront_descending_passes_ = 0;
+    std::uint64_t wavefront_team_passes_ = 0;
     std::uint64_t wavefront_last_step_ = ~std::uint64_t{0};  ///< the step the last window ended at
     bool wavefront_last_descending_ = false;                 ///< its last pass's direction
     WindowSnapshot snapshot_;

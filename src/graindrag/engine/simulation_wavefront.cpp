@@ -40,18 +40,23 @@
 // (or its forces blew up) the window is undone and its steps are taken the ordinary way. The
 // snapshot costs a stream to memory; several passes share one.
 //
-// On a team of threads. Thread t of T runs the steps t, t + T, … of each pass, each in the
-// order above, so that the fronts stay together and share the cache. Before step k kicks block
-// b it waits (spinning) until step k − 1, on another thread, has taken the forces that the
-// one-thread order would have taken before that moment: ascending, those of blocks 0 … b;
-// descending, those of blocks B − 1 … b − L. That is all the order above relies on: step k − 1
-// then neither needs block b's positions of before nor adds to its loads or spills, and step
-// k + 1, waiting in the same way on step k, does not touch what step k still reads. Every
-// addition is again the ordinary step's, in the same order: the trajectory is the same, bit
-// for bit, on any number of threads (tested).
+// On a team of threads. Each thread runs a run of consecutive steps of each pass (pass_share:
+// the first thread fewer, for its first front reads the bed from memory), in the order above,
+// so that a block goes from one step to the next in its thread's cache and between threads
+// once per block. Before the first step k of its run kicks block b, a thread waits (spinning)
+// until step k − 1, the previous thread's last, has taken the forces that the one-thread order
+// would have taken before that moment: ascending, those of blocks 0 … b; descending, those of
+// blocks B − 1 … b − L. That is all the order above relies on: step k − 1 then neither needs
+// block b's positions of before nor adds to its loads or spills, and step k + 1, waiting in
+// the same way on step k (or following it in the same thread), does not touch what step k
+// still reads. Every addition is again the ordinary step's, in the same order: the trajectory
+// is the same, bit for bit, on any number of threads (tested). (On a team an ordinary step
+// ends with each thread at the top of its own blocks: the passes' directions then only guess
+// where the cache is warm.)
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <thread>
 #include <utility>
 
@@ -90,11 +95,13 @@ std::size_t partner_block_reach(const NeighborList& list, const std::vector<Bloc
 
 /// Wait until `progress` reaches `blocks` (another thread's step publishes it with release
 /// after each block's forces; the acquire here makes those forces visible).
-/// Spins a while, then yields: with more threads than free cores the step waited for needs
-/// the core.
-void wait_for(const WavefrontProgress& progress, std::size_t blocks) {
+/// Spins a while (about 30 µs on this CPU), then yields: with more threads than free cores the
+/// step waited for needs the core. Returns early once `abort` is set (a thread of the team
+/// threw, so the blocks waited for may never come).
+void wait_for(const WavefrontProgress& progress, std::size_t blocks, const std::atomic<bool>& abort) {
     for (std::size_t spins = 0; progress.blocks.load(std::memory_order_acquire) < blocks; ++spins) {
-        if (spins >= 4096) {
+        if (abort.load(std::memory_order_relaxed)) return;
+        if (spins >= 1024) {
             std::this_thread::yield();
             continue;
         }
@@ -182,7 +189,7 @@ void Simulation::wavefront_kick_block(std::size_t step, std::size_t b, std::size
     const double dt = params_.dt;
     const double v2 = kick_drift_disk_range_speed(state_.box, d, r.row_begin, r.row_end, 0.5 * dt,
                                                   params_.basal_mu * params_.gravity, dt, step > 0 || fused_first);
-    if (!(v2 <= max_speed2[step])) max_speed2[step] = v2;  // a NaN wins, as in the kernel's max
+    if (std::isnan(v2) || v2 > max_speed2[step]) max_speed2[step] = v2;  // a NaN wins and stays
 }
 
 void Simulation::wavefront_forces_of_block(std::size_t step, std::size_t b, bool first_front, bool* blow_up) {
@@ -197,7 +204,8 @@ void Simulation::wavefront_forces_of_block(std::size_t step, std::size_t b, bool
 
 void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t steps, std::size_t reach,
                                               bool fused_first, double* max_speed2, bool* blow_up,
-                                              WavefrontProgress* progress, std::size_t tid, std::size_t n_threads) {
+                                              WavefrontProgress* progress, const std::atomic<bool>* abort,
+                                              std::size_t tid, std::size_t n_threads) {
     const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + reach + (steps - 1) * lag;
     const auto [k_begin, k_end] = pass_share(steps, tid, n_threads);
@@ -205,7 +213,7 @@ void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t ste
         for (std::size_t k = k_begin; k < k_end && k * lag <= t; ++k) {  // the steps in order
             const std::size_t b = t - k * lag;
             if (b < n_blocks) {
-                if (k == k_begin && k > 0) wait_for(progress[k - 1], b + 1);  // its forces of 0 … b
+                if (k == k_begin && k > 0) wait_for(progress[k - 1], b + 1, *abort);  // its forces of 0 … b
                 wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
             }
             if (b >= reach && b - reach < n_blocks) {
@@ -218,8 +226,8 @@ void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t ste
 
 void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t steps, std::size_t reach,
                                                bool fused_first, double* max_speed2, bool* blow_up,
-                                               WavefrontProgress* progress, std::size_t tid,
-                                               std::size_t n_threads) {
+                                               WavefrontProgress* progress, const std::atomic<bool>* abort,
+                                               std::size_t tid, std::size_t n_threads) {
     const std::size_t n_blocks = scratch_.ranges.size(), lag = reach;
     const std::size_t n_sweeps = n_blocks + (steps - 1) * lag;
     const auto [k_begin, k_end] = pass_share(steps, tid, n_threads);
@@ -229,7 +237,7 @@ void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t st
             if (from_top >= n_blocks) continue;
             const std::size_t b = n_blocks - 1 - from_top;
             // Step k − 1's forces of B − 1 … b − L (of all blocks near the bottom), counted from the top.
-            if (k == k_begin && k > 0) wait_for(progress[k - 1], n_blocks - (b >= lag ? b - lag : 0));
+            if (k == k_begin && k > 0) wait_for(progress[k - 1], n_blocks - (b >= lag ? b - lag : 0), *abort);
             wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
             wavefront_forces_of_block(first + k, b, k == 0, blow_up);
             if (k + 1 == k_end && k_end < steps) progress[k].blocks.store(from_top + 1, std::memory_order_release);
@@ -239,27 +247,43 @@ void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t st
 
 void Simulation::run_wavefront_pass(bool descending, std::size_t first, std::size_t steps, std::size_t reach,
                                     bool fused_first, double* max_speed2, bool* blow_up) {
-    const auto pass = [&](WavefrontProgress* progress, std::size_t tid, std::size_t n_threads) {
+    const auto pass = [&](WavefrontProgress* progress, const std::atomic<bool>* abort, std::size_t tid,
+                          std::size_t n_threads) {
         if (descending)
-            run_wavefront_pass_descending(first, steps, reach, fused_first, max_speed2, blow_up, progress, tid,
-                                          n_threads);
+            run_wavefront_pass_descending(first, steps, reach, fused_first, max_speed2, blow_up, progress, abort,
+                                          tid, n_threads);
         else
-            run_wavefront_pass_ascending(first, steps, reach, fused_first, max_speed2, blow_up, progress, tid,
-                                         n_threads);
+            run_wavefront_pass_ascending(first, steps, reach, fused_first, max_speed2, blow_up, progress, abort,
+                                         tid, n_threads);
     };
     const std::size_t n_team = std::min(team_size_for(state_.disks.size()), steps);
     if (n_team < 2) {
-        pass(nullptr, 0, 1);
+        pass(nullptr, nullptr, 0, 1);
         return;
     }
     std::array<WavefrontProgress, wavefront_max_depth> progress;
+    std::atomic<bool> abort{false};
+    std::exception_ptr failure;  // the first thread's that threw (an allocation), thrown after the team
+    std::size_t team = 1;
 #ifdef GRAINDRAG_OPENMP
 #pragma omp parallel num_threads(static_cast<int>(n_team))
 #endif
     {
         // The team may be smaller than asked for: the steps are dealt among those there are.
-        pass(progress.data(), static_cast<std::size_t>(thread_index()), static_cast<std::size_t>(team_size()));
+        const auto n_threads = static_cast<std::size_t>(team_size());
+        try {
+            pass(progress.data(), &abort, static_cast<std::size_t>(thread_index()), n_threads);
+        } catch (...) {
+#ifdef GRAINDRAG_OPENMP
+#pragma omp critical(graindrag_wavefront_failure)
+#endif
+            if (!failure) failure = std::current_exception();
+            abort.store(true, std::memory_order_relaxed);
+        }
+        if (thread_index() == 0) team = n_threads;
     }
+    if (failure) std::rethrow_exception(failure);
+    if (team > 1) ++wavefront_team_passes_;
 }
 
 std::size_t Simulation::wavefront_auto_fronts(std::size_t reach) const {
