@@ -140,6 +140,7 @@ void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simu
     rec.manifest["wavefront_undone_steps"] = sim.wavefront_undone_steps();
     rec.manifest["wavefront_ascending_passes"] = sim.wavefront_ascending_passes();
     rec.manifest["wavefront_descending_passes"] = sim.wavefront_descending_passes();
+    rec.manifest["wavefront_team_passes"] = sim.wavefront_team_passes();
     rec.manifest["wavefront_block_reach"] = sim.wavefront_block_reach();  // L of the last window tried (0: none)
     rec.manifest["wavefront_depth"] = sim.wavefront_fronts();              // its steps per pass (0: none)
     write_json(dir.manifest(), rec.manifest);
