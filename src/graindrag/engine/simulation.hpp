@@ -119,7 +119,7 @@ public:
     /// Auto's threshold on a team of threads (docs/performance.md, session 18): below it the
     /// team's ordinary step was as fast or faster in some phases of the VM (at N = 1.6·10⁵ the
     /// windows ran at 0.73–0.76× in one, 1.05–1.19× in another; at 9·10⁴ 0.79–0.89×); from
-    /// 3.2·10⁵ on they were 0.91–1.26×, and 1.16–1.95× at 10⁶ (2 threads, paired runs).
+    /// 3.2·10⁵ on they were 0.91–1.56×, and 1.16–1.95× at 10⁶ (2 threads, paired runs).
     static constexpr std::size_t wavefront_min_disks_team = 262144;
     /// The default of set_wavefront_cache_budget: 7 MiB, below the 8–16 MB of L3 cache that one
     /// core of the development VM streams from at L3 speed (docs/performance.md, session 16).
