@@ -60,36 +60,72 @@ constexpr auto pair_less = [](const Pair& a, const Pair& b) { return a.i < b.i |
 /// (i, j) as one number in the list's order.
 inline std::uint64_t pair_key(Pair p) { return std::uint64_t{p.i} << 32 | p.j; }
 
-/// merge_springs for a rebuild: only the old pairs with a spring (the last evaluation's
-/// contacts, a few per cent of the pairs in a gas) need finding in the new list. They are
-/// compacted in place (the old list is spent after this), the new springs set to 0, and the
-/// old contacts found by one forward scan of the new keys, whose branch is nearly always "not
-/// yet". The two-pointer merge over all pairs, whose branches did not predict, took ~125 µs of
-/// a 0.81 ms rebuild at N = 10⁴ (1 thread); the rebuild now takes 0.71 ms.
-void carry_pair_springs(std::vector<Pair>& old_pairs, std::vector<double>& old_springs,
-                        const std::vector<Pair>& new_pairs, std::vector<double>& new_springs) {
-    std::size_t n_old = 0;
-    for (std::size_t a = 0; a < old_pairs.size(); ++a) {  // branch-free compaction
-        old_pairs[n_old] = old_pairs[a];
-        old_springs[n_old] = old_springs[a];
-        n_old += old_springs[a] != 0.0;
+/// The first half of merge_springs for a rebuild: only the old pairs with a spring (the last
+/// evaluation's contacts, a few per cent of the pairs in a gas) need finding in the new list.
+/// They are copied out (branch-free) into arrays of their own length, so that the new list is
+/// built in the old one's arrays: a second set of them held 16 bytes per candidate pair more
+/// (44 per grain in the settled gas).
+void copy_old_contacts(const std::vector<Pair>& pairs, const std::vector<double>& springs,
+                              std::vector<Pair>& contacts, std::vector<double>& contact_springs) {
+    const auto n_contacts = static_cast<std::size_t>(
+        std::count_if(springs.begin(), springs.end(), [](double xi) { return xi != 0.0; }));
+    contacts.resize(n_contacts + 1);  // (+1: the slot that the stores of the other pairs go to)
+    contact_springs.resize(n_contacts + 1);
+    std::size_t k = 0;
+    for (std::size_t a = 0; a < pairs.size(); ++a) {
+        contacts[k] = pairs[a];
+        contact_springs[k] = springs[a];
+        k += springs[a] != 0.0;
     }
-    // Room to grow: assign() beyond the capacity allocates exactly the new size (libstdc++), and
-    // in a cooling gas the pair count creeps up from one build to the next, so nearly every
-    // build took fresh memory, page-faulted in (17–52 ms a build instead of 8.5 at N = 10⁶).
-    // (Cleared first: the reserve need not copy the stale values.)
-    if (new_springs.capacity() < new_pairs.size()) {
-        new_springs.clear();
-        new_springs.reserve(new_pairs.size() + new_pairs.size() / 16);
+    contacts.resize(n_contacts);
+    contact_springs.resize(n_contacts);
+}
+
+/// The old contacts, sorted (copy_old_contacts).
+struct OldContacts {
+    const Pair* pairs = nullptr;
+    const double* springs = nullptr;
+    std::size_t count = 0;
+    /// The first old contact not below `p` (where the scan for a range of new pairs starts).
+    [[nodiscard]] std::size_t first_not_below(Pair p) const {
+        return static_cast<std::size_t>(std::lower_bound(pairs, pairs + count, p, pair_less) - pairs);
     }
-    new_springs.assign(new_pairs.size(), 0.0);
-    const std::size_t n_new = new_pairs.size();
-    std::size_t b = 0;
-    for (std::size_t a = 0; a < n_old; ++a) {
-        const std::uint64_t key = pair_key(old_pairs[a]);
-        while (b < n_new && pair_key(new_pairs[b]) < key) ++b;
-        if (b < n_new && pair_key(new_pairs[b]) == key) new_springs[b] = old_springs[a];
+};
+
+/// The per-pair data of the new pairs [0, count) (consecutive in the list, in its order):
+/// r_i + r_j, summed as the screening would, and the spring of each pair that was an old
+/// contact (0 for the others), continuing the forward scan of the old contacts at `a`; returns
+/// where the next pairs' scan goes on. The loop skips old contacts whose pair left the list
+/// (rare); the match is a select, not a branch (in a dense bed most pairs touch, and half of
+/// them do not, which no predictor learns). Called for a thread's range of the new list.
+std::size_t fill_pair_data(const Pair* __restrict new_pairs, std::size_t count, const double* __restrict radius,
+                           const OldContacts& old, std::size_t a, double* __restrict contact_distance,
+                           double* __restrict springs) {
+    for (std::size_t k = 0; k < count; ++k) {
+        const Pair p = new_pairs[k];
+        contact_distance[k] = radius[p.i] + radius[p.j];
+        const std::uint64_t key = pair_key(p);
+        while (a < old.count && pair_key(old.pairs[a]) < key) ++a;
+        const bool match = a < old.count && pair_key(old.pairs[a]) == key;
+        springs[k] = match ? old.springs[a] : 0.0;
+        a += match ? 1 : 0;
     }
+    return a;
+}
+
+/// Room for `need` elements. Called on an emptied array before a build with the old list's
+/// size + 1/16, so that the pair arrays of a cooling gas (whose pair count creeps up from one
+/// build to the next) are allocated and page-faulted in once, not at every build (17–52 ms a
+/// build instead of 8.5 at N = 10⁶, session 17), and without copying stale values; within a
+/// build (a first one, or a jump in the pair count) the arrays grow by a quarter at a time.
+template <class T>
+void reserve_pair_room(std::vector<T>& v, std::size_t need) {
+    if (v.capacity() >= need) return;
+    if (v.empty()) {
+        v.reserve(need);
+        return;
+    }
+    v.reserve(std::max(need, v.capacity() + v.capacity() / 4));
 }
 constexpr auto index_less = [](std::uint32_t a, std::uint32_t b) { return a < b; };
 
@@ -164,23 +200,21 @@ std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2
 
 void NeighborList::build(const geometry::Box& box, const Disks& disks, const Intruder& intruder,
                          double skin) {
-    // Keep the old lists (swapped, not copied) to merge their springs into the new ones.
-    std::swap(pairs, old_pairs_);
-    std::swap(pair_spring, old_springs_);
+    // The old contacts kept to carry their springs into the new list; its arrays emptied, with
+    // room for about as many pairs as before.
+    const std::size_t n_old_pairs = pairs.size();
+    copy_old_contacts(pairs, pair_spring, old_contacts_, old_contact_springs_);
+    pairs.clear();
+    pair_spring.clear();
+    pair_contact_distance.clear();
+    const std::size_t room = n_old_pairs + n_old_pairs / 16;
+    reserve_pair_room(pairs, room);
+    reserve_pair_room(pair_spring, room);
+    reserve_pair_room(pair_contact_distance, room);
     build_pairs(box, disks, skin);
-    carry_pair_springs(old_pairs_, old_springs_, pairs, pair_spring);
-    pair_contact_distance.resize(pairs.size());
-    const auto n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
-    run_in_team(disks.size(), [&] {
-#pragma omp for schedule(static)
-        for (std::ptrdiff_t p = 0; p < n_pairs; ++p) {
-            const Pair pr = pairs[static_cast<std::size_t>(p)];
-            pair_contact_distance[static_cast<std::size_t>(p)] = disks.radius[pr.i] + disks.radius[pr.j];
-        }
-    });
 
     std::swap(intruder_candidates, old_candidates_);
-    std::swap(intruder_spring, old_springs_);
+    std::swap(intruder_spring, old_contact_springs_);
     intruder_candidates.clear();
     if (intruder.present) {
         // The bounding circle R1 is rotation invariant, so rotation never makes the list stale.
@@ -192,9 +226,8 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
                 intruder_candidates.push_back(i);
         }
     }
-    merge_springs(old_candidates_, old_springs_, intruder_candidates, intruder_spring, index_less);
+    merge_springs(old_candidates_, old_contact_springs_, intruder_candidates, intruder_spring, index_less);
 
-    reference_position_ = disks.position;
     reference_intruder_ = intruder.position;
     skin_ = skin;
     built_ = true;
@@ -209,7 +242,7 @@ std::size_t NeighborList::memory_bytes() const {
     std::size_t bytes = heap_bytes(pairs) + heap_bytes(pair_spring) + heap_bytes(pair_contact_distance) +
                         heap_bytes(intruder_candidates) +
                         heap_bytes(intruder_spring) + heap_bytes(reference_position_) +
-                        heap_bytes(old_pairs_) + heap_bytes(old_springs_) + heap_bytes(old_candidates_) +
+                        heap_bytes(old_contacts_) + heap_bytes(old_contact_springs_) + heap_bytes(old_candidates_) +
                         heap_bytes(cell_of_) + heap_bytes(cell_start_) + heap_bytes(cell_members_) +
                         heap_bytes(cell_position_) + heap_bytes(cell_radius_) + heap_bytes(thread_pairs_);
     for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows.pairs) + heap_bytes(rows.cell_slot);
@@ -217,6 +250,7 @@ std::size_t NeighborList::memory_bytes() const {
 }
 
 void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, double skin) {
+    const OldContacts old{old_contacts_.data(), old_contact_springs_.data(), old_contacts_.size()};
     const double cutoff = 2.0 * max_radius(disks) + skin;
     const double y_margin = max_radius(disks) + skin;
     const double y_range = box.periodic_y ? box.length_y : box.length_y + 2.0 * y_margin;
@@ -224,6 +258,11 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     const int ncy = static_cast<int>(y_range / cutoff);
     if (ncx < 3 || ncy < 3) {  // stencil would alias periodic images: tiny boxes only
         build_pairs_brute_force(box, disks, skin);
+        pair_spring.resize(pairs.size());
+        pair_contact_distance.resize(pairs.size());
+        fill_pair_data(pairs.data(), pairs.size(), disks.radius.data(), old, 0, pair_contact_distance.data(),
+                       pair_spring.data());
+        reference_position_ = disks.position;
         return;
     }
     const double cell_x = box.length_x / ncx, cell_y = y_range / ncy;
@@ -241,12 +280,14 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     cell_members.resize(n);
     cell_position.resize(n);
     cell_radius.resize(n);
+    reference_position_.resize(n);
     if (thread_pairs_.size() < team_size_for(n)) thread_pairs_.resize(team_size_for(n));
     // Counting sort of the disks into cells, each thread over one contiguous range of disks:
     // its counts per cell, then (one thread) every thread's first slot in every cell, then each
     // thread places its disks. Members of a cell come in increasing index, as in a serial sort,
     // with their position and radius copied in cell order so that the stencil loops below read
-    // contiguous memory. (Serially on 2 threads the binning read the positions from the other
+    // contiguous memory; the positions are also the new reference (of the rebuild criterion)
+    // on the way. (Serially on 2 threads the binning read the positions from the other
     // core's cache: 146 µs against 55 µs on 1 thread.)
     run_in_team(n, [&] {
         const auto tid = static_cast<std::size_t>(thread_index());
@@ -279,13 +320,16 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         }
         for (std::size_t i = begin; i < end; ++i) {
             const std::uint32_t k = slot[static_cast<std::size_t>(cell_of[i])]++;
+            const Vec2 p = disks.position[i];
             cell_members[k] = static_cast<std::uint32_t>(i);
-            cell_position[k] = disks.position[i];
+            cell_position[k] = p;
             cell_radius[k] = disks.radius[i];
+            reference_position_[i] = p;
         }
     });
     // Rows i are independent: each thread builds the rows of one contiguous range of i, and the
-    // ranges are concatenated in order, so the list is canonical for any thread count.
+    // ranges are concatenated in order, so the list is canonical for any thread count. One
+    // thread writes the list in place (no buffer of its own: 66 bytes per grain less at N = 10⁶).
     const auto n_rows = static_cast<std::int64_t>(n);
     const std::uint32_t n_mobile = static_cast<std::uint32_t>(disks.n_mobile);
     run_in_team(n, [&] {
@@ -296,7 +340,8 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
 #endif
 #pragma omp single
         thread_pairs_.resize(static_cast<std::size_t>(n_threads));
-        auto& local = thread_pairs_[static_cast<std::size_t>(tid)].pairs;
+        const bool alone = n_threads == 1;
+        auto& local = alone ? pairs : thread_pairs_[static_cast<std::size_t>(tid)].pairs;
         local.clear();
         std::vector<std::uint32_t> row;
         const std::int64_t begin = n_rows * tid / n_threads, end = n_rows * (tid + 1) / n_threads;
@@ -350,9 +395,13 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             // with AVX-512 for rows of up to 16 (an insertion sort's branches mispredicted, 13%
             // of a rebuild); an insertion sort for longer rows and other CPUs.
             const std::size_t first = local.size();
-            // Capacities in powers of two, as push_back grows them (resize alone would grow
-            // from the first row's length: 1.5× the slack at N = 10⁴, 14 bytes per grain).
-            if (first + m > local.capacity()) local.reserve(std::bit_ceil(first + m));
+            if (first + m > local.capacity()) {
+                // The list: by a quarter from the room that build() made for it. A thread's
+                // buffer: capacities in powers of two, as push_back grows them (resize alone
+                // would grow from the first row's length: 1.5× the slack at N = 10⁴).
+                if (alone) reserve_pair_room(local, first + m);
+                else local.reserve(std::bit_ceil(first + m));
+            }
             local.resize(first + m);
             Pair* out = local.data() + first;
 #if defined(__AVX512F__)
@@ -372,21 +421,35 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             for (std::size_t a = 0; a < m; ++a) out[a] = {i, row[a]};
         }
     });
-    // Concatenate the threads' rows in thread order, each thread copying its own; one thread's
-    // rows are the list as they are (the buffers are swapped, not copied).
-    if (thread_pairs_.size() == 1) {
-        pairs.swap(thread_pairs_[0].pairs);
+    // The per-pair data, in one pass over the list (it was two). One thread: its list is the
+    // list. A team: the threads' rows concatenated in thread order, each thread copying its own
+    // and then finding their data (the rows just copied are in its cache).
+    const bool alone = thread_pairs_.size() == 1;
+    std::vector<std::size_t> offset(thread_pairs_.size() + 1, 0);
+    for (std::size_t t = 0; t < thread_pairs_.size(); ++t)
+        offset[t + 1] = offset[t] + (alone ? pairs.size() : thread_pairs_[t].pairs.size());
+    const std::size_t n_pairs = offset.back();
+    for (auto* v : {&pair_spring, &pair_contact_distance}) {
+        reserve_pair_room(*v, n_pairs);
+        v->resize(n_pairs);
+    }
+    if (alone) {
+        fill_pair_data(pairs.data(), n_pairs, disks.radius.data(), old, 0, pair_contact_distance.data(),
+                       pair_spring.data());
         return;
     }
-    std::vector<std::size_t> offset(thread_pairs_.size() + 1, 0);
-    for (std::size_t t = 0; t < thread_pairs_.size(); ++t) offset[t + 1] = offset[t] + thread_pairs_[t].pairs.size();
-    pairs.resize(offset.back());
+    reserve_pair_room(pairs, n_pairs);
+    pairs.resize(n_pairs);
     const auto n_parts = static_cast<std::ptrdiff_t>(thread_pairs_.size());
     run_in_team(n, [&] {
 #pragma omp for schedule(static)
         for (std::ptrdiff_t t = 0; t < n_parts; ++t) {
             const auto& local = thread_pairs_[static_cast<std::size_t>(t)].pairs;
-            std::copy(local.begin(), local.end(), pairs.begin() + static_cast<std::ptrdiff_t>(offset[static_cast<std::size_t>(t)]));
+            const std::size_t at = offset[static_cast<std::size_t>(t)];
+            std::copy(local.begin(), local.end(), pairs.begin() + static_cast<std::ptrdiff_t>(at));
+            if (local.empty()) continue;
+            fill_pair_data(local.data(), local.size(), disks.radius.data(), old, old.first_not_below(local.front()),
+                           pair_contact_distance.data() + at, pair_spring.data() + at);
         }
     });
 }

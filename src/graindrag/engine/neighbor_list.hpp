@@ -70,12 +70,14 @@ public:
     std::size_t rebuild_count = 0;
 
 private:
+    /// The pairs, their springs (carried from old_contacts_) and contact distances, and the
+    /// reference positions.
     void build_pairs(const geometry::Box& box, const Disks& disks, double skin);
     void build_pairs_brute_force(const geometry::Box& box, const Disks& disks, double skin);
     std::vector<Vec2> reference_position_;
     // Reused buffers (no allocation per rebuild once warm).
-    std::vector<Pair> old_pairs_;
-    std::vector<double> old_springs_;
+    std::vector<Pair> old_contacts_;           ///< the last list's pairs with a spring, in a build
+    std::vector<double> old_contact_springs_;  ///< their springs (also the old intruder springs)
     std::vector<std::uint32_t> old_candidates_;
     /// One thread's rows of a build, on its own cache line: the threads push_back concurrently,
     /// and vector headers sharing a line made every push_back a cache-line transfer.

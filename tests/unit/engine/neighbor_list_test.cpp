@@ -110,6 +110,62 @@ TEST(NeighborList, SameListOnAnyThreadCount) {
 }
 #endif
 
+// The per-pair data of a build made by a team (each thread finds those of its rows after the
+// concatenation) and by one thread (one pass over the list it wrote in place): every pair's
+// contact distance is r_i + r_j, and a rebuild after the disks moved carries the spring of
+// every old pair with one (some of them, as in a gas) to the same pair, on any thread count.
+TEST(NeighborList, SpringsAndContactDistancesOnAnyThreadCount) {
+    const geometry::Box box{61.3, 52.9, true};
+    const Disks start = random_disks(box, 3000, 17);
+    ASSERT_GE(start.size(), min_disks_for_threads);
+    const auto spring_of = [](Pair p) { return 1e-3 * (p.i + 0.5) + 1e-7 * p.j; };
+    const auto has_spring = [](Pair p) { return (p.i + 3 * p.j) % 4 == 0; };
+    std::vector<NeighborList> lists;
+    for (int threads : {1, 2, 3}) {
+#ifdef _OPENMP
+        const int saved = omp_get_max_threads();
+        omp_set_num_threads(threads);
+#else
+        if (threads > 1) continue;
+#endif
+        Disks d = start;
+        NeighborList list;
+        list.build(box, d, Intruder{}, 0.3);
+        for (std::size_t p = 0; p < list.pairs.size(); ++p)
+            list.pair_spring[p] = has_spring(list.pairs[p]) ? spring_of(list.pairs[p]) : 0.0;
+        const auto before = list.pairs;
+        Rng rng(9);
+        for (std::size_t i = 0; i < d.n_mobile; ++i) {
+            d.position[i] += Vec2{rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15)};
+            box.wrap(d.position[i]);
+        }
+        list.build(box, d, Intruder{}, 0.3);
+        ASSERT_EQ(list.pair_spring.size(), list.pairs.size());
+        ASSERT_EQ(list.pair_contact_distance.size(), list.pairs.size());
+        std::set<std::pair<std::uint32_t, std::uint32_t>> had;
+        for (const Pair& p : before) had.insert({p.i, p.j});
+        std::size_t carried = 0, dropped = 0;
+        for (std::size_t p = 0; p < list.pairs.size(); ++p) {
+            const Pair pr = list.pairs[p];
+            ASSERT_EQ(list.pair_contact_distance[p], d.radius[pr.i] + d.radius[pr.j]) << "pair " << p;
+            const bool kept = had.count({pr.i, pr.j}) > 0 && has_spring(pr);
+            ASSERT_EQ(list.pair_spring[p], kept ? spring_of(pr) : 0.0) << "pair " << p << ", threads " << threads;
+            carried += kept;
+        }
+        for (const Pair& p : before) dropped += has_spring(p);
+        EXPECT_GT(carried, 100u);
+        EXPECT_LT(carried, dropped) << "some old contacts should have left the list";
+        lists.push_back(std::move(list));
+#ifdef _OPENMP
+        omp_set_num_threads(saved);
+#endif
+    }
+    for (std::size_t t = 1; t < lists.size(); ++t) {
+        EXPECT_EQ(lists[t].pair_spring, lists[0].pair_spring) << "threads " << t + 1;
+        EXPECT_EQ(lists[t].pair_contact_distance, lists[0].pair_contact_distance) << "threads " << t + 1;
+    }
+}
+
 // Also with a skin of 2.5 d, whose rows are longer than the 16 that the vector placement of
 // a row takes (the insertion sort then orders them), and again the brute-force set.
 TEST(NeighborList, PairsAreInCanonicalOrder) {
