@@ -138,6 +138,10 @@ TEST(Cli, SmallRunDragsTheIntruderForward) {
     EXPECT_LE(loop, wall);
     EXPECT_NEAR(manifest_number(manifest, "particle_steps_per_s") * loop, 4000.0 * 300.0, 1e-6 * 4000.0 * 300.0);
     EXPECT_NEAR(manifest_number(manifest, "steps_per_s") * loop, 4000.0, 1e-6 * 4000.0);
+    // The grains move: the list is rebuilt, but far less often than every step.
+    const double builds = manifest_number(manifest, "neighbor_list_builds");
+    EXPECT_GE(builds, 2.0);
+    EXPECT_LT(builds, 400.0);
 }
 
 // 2T straight vs T then --resume to 2T through the command line: identical final states.

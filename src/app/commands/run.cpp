@@ -133,6 +133,9 @@ void finish_manifest(RunRecord& rec, const RunDirectory& dir, const engine::Simu
     rec.manifest["memory_bytes_per_grain"] = static_cast<double>(sim.memory_bytes()) / n_disks;
     rec.manifest["contacts_per_grain"] =
         static_cast<double>(sim.last_force_stats().n_contacts) / n_disks;
+    // Builds of the neighbour list in this invocation (the first at the start included; LAMMPS
+    // prints its "Neighbor list builds" likewise).
+    rec.manifest["neighbor_list_builds"] = sim.neighbor_list().rebuild_count;
     // Wavefront windows run to the end in this invocation, windows undone, steps taken in windows.
     rec.manifest["wavefront_windows"] = sim.wavefront_windows();
     rec.manifest["wavefront_rollbacks"] = sim.wavefront_rollbacks();
