@@ -77,6 +77,30 @@ TEST(Determinism, RunOfNStepsEqualsNSingleSteps) {
     expect_identical(fused.state(), single.state());
 }
 
+// The skin decides only which pairs are screened and when the list is rebuilt: every touching
+// pair is in the list for any skin, each disk sums its contacts in the canonical (i, j) order,
+// and a spring belongs to its contact. So the trajectory is the same, bit for bit, for any skin
+// (the skin is a speed setting, not a model parameter); here 0.1, 0.3 and 0.8 d, with rebuilds
+// from every ~10 steps to a few in the run.
+TEST(Determinism, TrajectoryDoesNotDependOnTheSkin) {
+    const State start = small_bed();
+    std::vector<std::size_t> rebuilds;
+    std::vector<State> ends;
+    for (const double skin : {0.1, 0.3, 0.8}) {
+        EngineParams params = model();
+        params.skin = skin;
+        Simulation sim(params, start);
+        sim.run(700);
+        rebuilds.push_back(sim.neighbor_list().rebuild_count);
+        ends.push_back(sim.state());
+    }
+    EXPECT_GT(rebuilds[0], 2 * rebuilds[1]) << "the skins should rebuild at different rates";
+    EXPECT_GT(rebuilds[1], rebuilds[2]);
+    ASSERT_GT(ends[0].intruder.position.x, start.intruder.position.x);
+    expect_identical(ends[0], ends[1]);
+    expect_identical(ends[0], ends[2]);
+}
+
 #ifdef GRAINDRAG_OPENMP
 // No atomics or order-dependent reductions in the force path: 1 and 2 threads agree bit for bit.
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalTrajectories) {
