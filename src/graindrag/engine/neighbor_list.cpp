@@ -60,6 +60,17 @@ constexpr auto pair_less = [](const Pair& a, const Pair& b) { return a.i < b.i |
 /// (i, j) as one number in the list's order.
 inline std::uint64_t pair_key(Pair p) { return std::uint64_t{p.i} << 32 | p.j; }
 
+/// Room for at least `need` elements. When there is too little, room for `need` and 1/16 more:
+/// the pair arrays of a cooling gas, whose pair count creeps up from one build to the next, are
+/// then allocated (and page-faulted in) only when it has grown by 6%, not at every build (17–52
+/// ms a build instead of 8.5 at N = 10⁶, session 17). An empty array is reserved without
+/// copying (build() empties them first); one being filled grows by at least a quarter.
+template <class T>
+void reserve_pair_room(std::vector<T>& v, std::size_t need) {
+    if (v.capacity() >= need) return;
+    const std::size_t room = need + need / 16;
+    v.reserve(v.empty() ? room : std::max(room, v.capacity() + v.capacity() / 4));
+}
 /// The first half of merge_springs for a rebuild: only the old pairs with a spring (the last
 /// evaluation's contacts, a few per cent of the pairs in a gas) need finding in the new list.
 /// They are copied out (branch-free) into arrays of their own length, so that the new list is
@@ -67,12 +78,18 @@ inline std::uint64_t pair_key(Pair p) { return std::uint64_t{p.i} << 32 | p.j; }
 /// (44 per grain in the settled gas).
 void copy_old_contacts(const std::vector<Pair>& pairs, const std::vector<double>& springs,
                               std::vector<Pair>& contacts, std::vector<double>& contact_springs) {
+    const std::size_t n_pairs = std::min(pairs.size(), springs.size());  // (equal: prepare_forces checks)
     const auto n_contacts = static_cast<std::size_t>(
-        std::count_if(springs.begin(), springs.end(), [](double xi) { return xi != 0.0; }));
-    contacts.resize(n_contacts + 1);  // (+1: the slot that the stores of the other pairs go to)
+        std::count_if(springs.begin(), springs.begin() + static_cast<std::ptrdiff_t>(n_pairs),
+                      [](double xi) { return xi != 0.0; }));
+    contacts.clear();
+    contact_springs.clear();
+    reserve_pair_room(contacts, n_contacts + 1);  // (+1: the slot that the stores of the other pairs go to)
+    reserve_pair_room(contact_springs, n_contacts + 1);
+    contacts.resize(n_contacts + 1);
     contact_springs.resize(n_contacts + 1);
     std::size_t k = 0;
-    for (std::size_t a = 0; a < pairs.size(); ++a) {
+    for (std::size_t a = 0; a < n_pairs; ++a) {
         contacts[k] = pairs[a];
         contact_springs[k] = springs[a];
         k += springs[a] != 0.0;
@@ -113,20 +130,6 @@ std::size_t fill_pair_data(const Pair* __restrict new_pairs, std::size_t count, 
     return a;
 }
 
-/// Room for `need` elements. Called on an emptied array before a build with the old list's
-/// size + 1/16, so that the pair arrays of a cooling gas (whose pair count creeps up from one
-/// build to the next) are allocated and page-faulted in once, not at every build (17–52 ms a
-/// build instead of 8.5 at N = 10⁶, session 17), and without copying stale values; within a
-/// build (a first one, or a jump in the pair count) the arrays grow by a quarter at a time.
-template <class T>
-void reserve_pair_room(std::vector<T>& v, std::size_t need) {
-    if (v.capacity() >= need) return;
-    if (v.empty()) {
-        v.reserve(need);
-        return;
-    }
-    v.reserve(std::max(need, v.capacity() + v.capacity() / 4));
-}
 constexpr auto index_less = [](std::uint32_t a, std::uint32_t b) { return a < b; };
 
 double max_radius(const Disks& disks) {
@@ -201,20 +204,19 @@ std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2
 void NeighborList::build(const geometry::Box& box, const Disks& disks, const Intruder& intruder,
                          double skin) {
     // The old contacts kept to carry their springs into the new list; its arrays emptied, with
-    // room for about as many pairs as before.
+    // room for at least as many pairs as before.
     const std::size_t n_old_pairs = pairs.size();
     copy_old_contacts(pairs, pair_spring, old_contacts_, old_contact_springs_);
     pairs.clear();
     pair_spring.clear();
     pair_contact_distance.clear();
-    const std::size_t room = n_old_pairs + n_old_pairs / 16;
-    reserve_pair_room(pairs, room);
-    reserve_pair_room(pair_spring, room);
-    reserve_pair_room(pair_contact_distance, room);
+    reserve_pair_room(pairs, n_old_pairs);
+    reserve_pair_room(pair_spring, n_old_pairs);
+    reserve_pair_room(pair_contact_distance, n_old_pairs);
     build_pairs(box, disks, skin);
 
     std::swap(intruder_candidates, old_candidates_);
-    std::swap(intruder_spring, old_contact_springs_);
+    std::swap(intruder_spring, old_candidate_springs_);
     intruder_candidates.clear();
     if (intruder.present) {
         // The bounding circle R1 is rotation invariant, so rotation never makes the list stale.
@@ -226,14 +228,14 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
                 intruder_candidates.push_back(i);
         }
     }
-    merge_springs(old_candidates_, old_contact_springs_, intruder_candidates, intruder_spring, index_less);
+    merge_springs(old_candidates_, old_candidate_springs_, intruder_candidates, intruder_spring, index_less);
 
     reference_intruder_ = intruder.position;
     skin_ = skin;
     built_ = true;
     ++rebuild_count;
     spring_generation = next_spring_generation();
-    // The work space of a build (previous lists, per-thread rows, cell arrays) is kept for the
+    // The work space of a build (old contacts and candidates, per-thread rows, cell arrays) is kept for the
     // next one: fresh memory would be page-faulted in again at every build, which in a virtual
     // machine cost more than the build itself.
 }
@@ -243,6 +245,7 @@ std::size_t NeighborList::memory_bytes() const {
                         heap_bytes(intruder_candidates) +
                         heap_bytes(intruder_spring) + heap_bytes(reference_position_) +
                         heap_bytes(old_contacts_) + heap_bytes(old_contact_springs_) + heap_bytes(old_candidates_) +
+                        heap_bytes(old_candidate_springs_) +
                         heap_bytes(cell_of_) + heap_bytes(cell_start_) + heap_bytes(cell_members_) +
                         heap_bytes(cell_position_) + heap_bytes(cell_radius_) + heap_bytes(thread_pairs_);
     for (const auto& rows : thread_pairs_) bytes += heap_bytes(rows.pairs) + heap_bytes(rows.cell_slot);

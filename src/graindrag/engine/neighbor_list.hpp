@@ -75,12 +75,13 @@ private:
     void build_pairs(const geometry::Box& box, const Disks& disks, double skin);
     void build_pairs_brute_force(const geometry::Box& box, const Disks& disks, double skin);
     std::vector<Vec2> reference_position_;
-    // Reused buffers (no allocation per rebuild once warm).
+    // Reused buffers (allocated again only when a count outgrows them by 6%, reserve_pair_room).
     std::vector<Pair> old_contacts_;           ///< the last list's pairs with a spring, in a build
-    std::vector<double> old_contact_springs_;  ///< their springs (also the old intruder springs)
-    std::vector<std::uint32_t> old_candidates_;
-    /// One thread's rows of a build, on its own cache line: the threads push_back concurrently,
-    /// and vector headers sharing a line made every push_back a cache-line transfer.
+    std::vector<double> old_contact_springs_;  ///< their springs
+    std::vector<std::uint32_t> old_candidates_;  ///< the last intruder candidates, in a build
+    std::vector<double> old_candidate_springs_;  ///< their springs
+    /// One thread's rows of a build, on its own cache line: the threads grow them concurrently,
+    /// and vector headers sharing a line made every growth a cache-line transfer.
     struct alignas(64) ThreadRows {
         std::vector<Pair> pairs;
         std::vector<std::uint32_t> cell_slot;  ///< the binning's counts, then next slots, per cell

@@ -233,6 +233,62 @@ TEST(NeighborList, TangentialHistorySurvivesRebuild) {
     EXPECT_EQ(other.pair_spring, list.pair_spring);
 }
 
+// A cooling gas's pair count creeps up from one build to the next: the list's arrays must not
+// be allocated anew at every build (fresh memory is page-faulted in, which in a VM cost more
+// than the build), only when the count has outgrown their room. Twelve builds with a skin
+// growing by 0.4% each: the pair count rises at nearly every build.
+TEST(NeighborList, CreepingPairCountReallocatesRarely) {
+    const geometry::Box box{30.0, 30.0, true};
+    const Disks d = random_disks(box, 500, 13);
+    NeighborList list;
+    list.build(box, d, Intruder{}, 0.3);
+    std::size_t grew = 0, reallocated = 0, previous = list.pairs.size();
+    const Pair* pairs_at = list.pairs.data();
+    const double* springs_at = list.pair_spring.data();
+    const double* distances_at = list.pair_contact_distance.data();
+    for (int build = 1; build <= 12; ++build) {
+        list.build(box, d, Intruder{}, 0.3 * (1.0 + 0.004 * build));
+        grew += list.pairs.size() > previous;
+        previous = list.pairs.size();
+        reallocated += list.pairs.data() != pairs_at || list.pair_spring.data() != springs_at ||
+                       list.pair_contact_distance.data() != distances_at;
+        pairs_at = list.pairs.data();
+        springs_at = list.pair_spring.data();
+        distances_at = list.pair_contact_distance.data();
+    }
+    EXPECT_GE(grew, 8u) << "the test should grow the list at most builds";
+    EXPECT_LE(reallocated, 3u);
+}
+
+// Boxes too small for the cell search take the O(N²) build: it too carries the springs, sets
+// the contact distances and the reference positions.
+TEST(NeighborList, BruteForceBuildCarriesSpringsAndReference) {
+    const geometry::Box box{4.4, 4.4, true};
+    Disks d = random_disks(box, 12, 5);
+    NeighborList list;
+    list.build(box, d, Intruder{}, 0.3);
+    ASSERT_GT(list.pairs.size(), 5u);
+    for (std::size_t p = 0; p < list.pairs.size(); ++p) list.pair_spring[p] = p % 2 == 0 ? 1e-3 * (p + 1) : 0.0;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, double> before;
+    for (std::size_t p = 0; p < list.pairs.size(); ++p) before[{list.pairs[p].i, list.pairs[p].j}] = list.pair_spring[p];
+    d.position[0] += Vec2{0.05, -0.04};
+    box.wrap(d.position[0]);
+    EXPECT_FALSE(list.stale(box, d, Intruder{}));  // 0.064 d moved, below skin/2
+    list.build(box, d, Intruder{}, 0.3);
+    EXPECT_FALSE(list.stale(box, d, Intruder{}));
+    ASSERT_EQ(list.pair_spring.size(), list.pairs.size());
+    ASSERT_EQ(list.pair_contact_distance.size(), list.pairs.size());
+    std::size_t kept = 0;
+    for (std::size_t p = 0; p < list.pairs.size(); ++p) {
+        const Pair pr = list.pairs[p];
+        EXPECT_EQ(list.pair_contact_distance[p], d.radius[pr.i] + d.radius[pr.j]);
+        const auto old = before.find({pr.i, pr.j});
+        EXPECT_EQ(list.pair_spring[p], old == before.end() ? 0.0 : old->second);
+        kept += old != before.end() && old->second != 0.0;
+    }
+    EXPECT_GT(kept, 2u);
+}
+
 TEST(NeighborList, StaleAfterHalfSkinDisplacement) {
     const geometry::Box box{30.0, 30.0, true};
     Disks d = random_disks(box, 100, 2);
