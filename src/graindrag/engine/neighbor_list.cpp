@@ -77,7 +77,7 @@ void reserve_pair_room(std::vector<T>& v, std::size_t need) {
 /// built in the old one's arrays: a second set of them held 16 bytes per candidate pair more
 /// (44 per grain in the settled gas).
 void copy_old_contacts(const std::vector<Pair>& pairs, const std::vector<double>& springs,
-                              std::vector<Pair>& contacts, std::vector<double>& contact_springs) {
+                       std::vector<Pair>& contacts, std::vector<double>& contact_springs) {
     const std::size_t n_pairs = std::min(pairs.size(), springs.size());  // (equal: prepare_forces checks)
     const auto n_contacts = static_cast<std::size_t>(
         std::count_if(springs.begin(), springs.begin() + static_cast<std::ptrdiff_t>(n_pairs),
@@ -235,9 +235,9 @@ void NeighborList::build(const geometry::Box& box, const Disks& disks, const Int
     built_ = true;
     ++rebuild_count;
     spring_generation = next_spring_generation();
-    // The work space of a build (old contacts and candidates, per-thread rows, cell arrays) is kept for the
-    // next one: fresh memory would be page-faulted in again at every build, which in a virtual
-    // machine cost more than the build itself.
+    // The work space of a build (old contacts and candidates, per-thread rows, cell arrays) is
+    // kept for the next one: fresh memory would be page-faulted in again at every build, which
+    // in a virtual machine cost more than the build itself.
 }
 
 std::size_t NeighborList::memory_bytes() const {
@@ -332,7 +332,7 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
     });
     // Rows i are independent: each thread builds the rows of one contiguous range of i, and the
     // ranges are concatenated in order, so the list is canonical for any thread count. One
-    // thread writes the list in place (no buffer of its own: 66 bytes per grain less at N = 10⁶).
+    // thread writes the list in place (no buffer of its own, a third copy of the pairs).
     const auto n_rows = static_cast<std::int64_t>(n);
     const std::uint32_t n_mobile = static_cast<std::uint32_t>(disks.n_mobile);
     run_in_team(n, [&] {
