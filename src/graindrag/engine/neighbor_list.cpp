@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <cmath>
 #include <tuple>
 
@@ -398,13 +397,10 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             // with AVX-512 for rows of up to 16 (an insertion sort's branches mispredicted, 13%
             // of a rebuild); an insertion sort for longer rows and other CPUs.
             const std::size_t first = local.size();
-            if (first + m > local.capacity()) {
-                // The list: by a quarter from the room that build() made for it. A thread's
-                // buffer: capacities in powers of two, as push_back grows them (resize alone
-                // would grow from the first row's length: 1.5× the slack at N = 10⁴).
-                if (alone) reserve_pair_room(local, first + m);
-                else local.reserve(std::bit_ceil(first + m));
-            }
+            // The list (one thread) has the room that build() made for it, a thread's buffer
+            // that of its last build; both grow by a quarter at a time (resize alone would
+            // grow from the first row's length: 1.5× the slack at N = 10⁴).
+            if (first + m > local.capacity()) reserve_pair_room(local, first + m);
             local.resize(first + m);
             Pair* out = local.data() + first;
 #if defined(__AVX512F__)

@@ -108,6 +108,42 @@ TEST(NeighborList, SameListOnAnyThreadCount) {
         }
     }
 }
+
+// One list rebuilt on 3, 1, 2 and 1 threads in turn (its buffers left from a team build when it
+// builds alone, and the other way round), the disks moved and half of the contacts given a
+// spring between builds: after every build the same pairs, springs and contact distances as a
+// list always built on one thread.
+TEST(NeighborList, RebuildsOnChangingThreadCountsMatchOneThread) {
+    const geometry::Box box{61.3, 52.9, false};
+    Disks d = random_disks(box, 3000, 23);
+    const int saved = omp_get_max_threads();
+    NeighborList changing, alone;
+    Rng rng(4);
+    for (int threads : {3, 1, 2, 1}) {
+        omp_set_num_threads(threads);
+        changing.build(box, d, Intruder{}, 0.3);
+        omp_set_num_threads(1);
+        alone.build(box, d, Intruder{}, 0.3);
+        omp_set_num_threads(saved);
+        ASSERT_EQ(changing.pairs.size(), alone.pairs.size()) << threads << " threads";
+        for (std::size_t p = 0; p < alone.pairs.size(); ++p) {
+            ASSERT_EQ(changing.pairs[p].i, alone.pairs[p].i) << "pair " << p;
+            ASSERT_EQ(changing.pairs[p].j, alone.pairs[p].j) << "pair " << p;
+        }
+        EXPECT_EQ(changing.pair_spring, alone.pair_spring) << threads << " threads";
+        EXPECT_EQ(changing.pair_contact_distance, alone.pair_contact_distance) << threads << " threads";
+        for (NeighborList* list : {&changing, &alone})
+            for (std::size_t p = 0; p < list->pairs.size(); ++p)
+                if ((list->pairs[p].i + list->pairs[p].j) % 2 == 0 && list->pair_spring[p] == 0.0)
+                    list->pair_spring[p] = 1e-4 * (list->pairs[p].j + 1);
+        for (std::size_t i = 0; i < d.n_mobile; ++i) {
+            d.position[i] += Vec2{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
+            box.wrap(d.position[i]);
+        }
+    }
+    const auto carried = std::count_if(alone.pair_spring.begin(), alone.pair_spring.end(), [](double xi) { return xi != 0.0; });
+    EXPECT_GT(static_cast<std::size_t>(carried), alone.pairs.size() / 4) << "springs should have been carried";
+}
 #endif
 
 // The per-pair data of a build made by a team (each thread finds those of its rows after the
