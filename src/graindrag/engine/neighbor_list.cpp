@@ -64,6 +64,7 @@ inline std::uint64_t pair_key(Pair p) { return std::uint64_t{p.i} << 32 | p.j; }
 /// then allocated (and page-faulted in) only when it has grown by 6%, not at every build (17–52
 /// ms a build instead of 8.5 at N = 10⁶, session 17). An empty array is reserved without
 /// copying (build() empties them first); one being filled grows by at least a quarter.
+/// (An emptied list array keeps its capacity, so a build reallocates only when it outgrows it.)
 template <class T>
 void reserve_pair_room(std::vector<T>& v, std::size_t need) {
     if (v.capacity() >= need) return;
@@ -202,16 +203,12 @@ std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2
 
 void NeighborList::build(const geometry::Box& box, const Disks& disks, const Intruder& intruder,
                          double skin) {
-    // The old contacts kept to carry their springs into the new list; its arrays emptied, with
-    // room for at least as many pairs as before.
-    const std::size_t n_old_pairs = pairs.size();
+    // The old contacts kept to carry their springs into the new list; its arrays emptied (they
+    // keep their room, at least the old count; build_pairs grows them, reserve_pair_room).
     copy_old_contacts(pairs, pair_spring, old_contacts_, old_contact_springs_);
     pairs.clear();
     pair_spring.clear();
     pair_contact_distance.clear();
-    reserve_pair_room(pairs, n_old_pairs);
-    reserve_pair_room(pair_spring, n_old_pairs);
-    reserve_pair_room(pair_contact_distance, n_old_pairs);
     build_pairs(box, disks, skin);
 
     std::swap(intruder_candidates, old_candidates_);
@@ -397,9 +394,9 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             // with AVX-512 for rows of up to 16 (an insertion sort's branches mispredicted, 13%
             // of a rebuild); an insertion sort for longer rows and other CPUs.
             const std::size_t first = local.size();
-            // The list (one thread) has the room that build() made for it, a thread's buffer
-            // that of its last build; both grow by a quarter at a time (resize alone would
-            // grow from the first row's length: 1.5× the slack at N = 10⁴).
+            // The list (one thread) and a thread's buffer keep the room of their last build;
+            // both grow by a quarter at a time (resize alone would grow from the first row's
+            // length: 1.5× the slack at N = 10⁴).
             if (first + m > local.capacity()) reserve_pair_room(local, first + m);
             local.resize(first + m);
             Pair* out = local.data() + first;

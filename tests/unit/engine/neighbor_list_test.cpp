@@ -29,6 +29,14 @@ Disks random_disks(const geometry::Box& box, std::size_t n, std::uint64_t seed) 
     return d;
 }
 
+/// Every mobile disk moved by up to ±`amplitude` in x and y (uniform), wrapped into the box.
+void move_disks(const geometry::Box& box, Disks& d, double amplitude, Rng& rng) {
+    for (std::size_t i = 0; i < d.n_mobile; ++i) {
+        d.position[i] += Vec2{rng.uniform(-amplitude, amplitude), rng.uniform(-amplitude, amplitude)};
+        box.wrap(d.position[i]);
+    }
+}
+
 std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force(const geometry::Box& box, const Disks& d, double skin) {
     std::set<std::pair<std::uint32_t, std::uint32_t>> out;
     for (std::uint32_t i = 0; i < d.size(); ++i)
@@ -136,10 +144,7 @@ TEST(NeighborList, RebuildsOnChangingThreadCountsMatchOneThread) {
             for (std::size_t p = 0; p < list->pairs.size(); ++p)
                 if ((list->pairs[p].i + list->pairs[p].j) % 2 == 0 && list->pair_spring[p] == 0.0)
                     list->pair_spring[p] = 1e-4 * (list->pairs[p].j + 1);
-        for (std::size_t i = 0; i < d.n_mobile; ++i) {
-            d.position[i] += Vec2{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
-            box.wrap(d.position[i]);
-        }
+        move_disks(box, d, 0.05, rng);
     }
     const auto carried = std::count_if(alone.pair_spring.begin(), alone.pair_spring.end(), [](double xi) { return xi != 0.0; });
     EXPECT_GT(static_cast<std::size_t>(carried), alone.pairs.size() / 4) << "springs should have been carried";
@@ -171,10 +176,7 @@ TEST(NeighborList, SpringsAndContactDistancesOnAnyThreadCount) {
             list.pair_spring[p] = has_spring(list.pairs[p]) ? spring_of(list.pairs[p]) : 0.0;
         const auto before = list.pairs;
         Rng rng(9);
-        for (std::size_t i = 0; i < d.n_mobile; ++i) {
-            d.position[i] += Vec2{rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15)};
-            box.wrap(d.position[i]);
-        }
+        move_disks(box, d, 0.15, rng);
         list.build(box, d, Intruder{}, 0.3);
         ASSERT_EQ(list.pair_spring.size(), list.pairs.size());
         ASSERT_EQ(list.pair_contact_distance.size(), list.pairs.size());
@@ -241,10 +243,7 @@ TEST(NeighborList, TangentialHistorySurvivesRebuild) {
     for (std::size_t p = 0; p < list.pairs.size(); ++p)
         list.pair_spring[p] = 1e-3 * (list.pairs[p].i + 0.5) + 1e-7 * list.pairs[p].j;
     Rng rng(5);
-    for (std::size_t i = 0; i < d.n_mobile; ++i) {
-        d.position[i] += Vec2{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)};
-        box.wrap(d.position[i]);
-    }
+    move_disks(box, d, 0.1, rng);
     const auto before = list.pairs;
     list.build(box, d, Intruder{}, 0.3);
     std::size_t kept = 0;
