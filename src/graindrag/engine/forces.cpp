@@ -410,11 +410,13 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
                     const Pair* __restrict pairs, const Disks& d,
                     const double* __restrict spring_of, const contact::ContactParams& law,
                     double dt, ContactChunk& work) {
-    // The last group's lanes past m read disk 0 (Compact) or pair c0: set here, long before
-    // they are read, since a load right after a store to the same place waits for it.
-    for (std::size_t l = m; l < m + 8; ++l) {
+    // The last group's lanes past m read the disks of pair c0, the chunk's first: set here,
+    // long before they are read, since a load right after a store to the same place waits for
+    // it. (Disks this block's forces read anyway: in a wavefront on a team another thread may be
+    // kicking disk 0 at that moment, which padding with disk 0 raced with; ThreadSanitizer.)
+    for (std::size_t l = m; m > 0 && l < m + 8; ++l) {
         if constexpr (Compact) {
-            work.contact_pair[l] = {0, 0};
+            work.contact_pair[l] = pairs[c0];
         } else {
             work.touching[l] = 0;
         }
@@ -561,14 +563,17 @@ void contact_kernel(std::size_t m, std::size_t c0, const geometry::Box box,
 #endif
 
 #if !defined(GRAINDRAG_AVX512_CONTACTS)
-/// Fill the contacts [m, m rounded up to law_lanes) with a harmless one (disk 0 against itself
-/// at unit distance, no spring): the contact law computes them with the real ones, and the
-/// scatter, which stops at m, ignores them.
+/// Fill the contacts [m, m rounded up to law_lanes) with a harmless one (the first contact's
+/// disk i against itself at unit distance, no spring): the contact law computes them with the
+/// real ones, and the scatter, which stops at m, ignores them. (A disk of this block, which its
+/// forces read anyway: padding with disk 0 raced with another thread's kick of disk 0 in a
+/// wavefront on a team; ThreadSanitizer.)
 std::size_t pad_contacts(std::size_t m, ContactChunk& work) {
     const std::size_t end = (m + law_lanes - 1) / law_lanes * law_lanes;
+    const std::uint32_t own = m > 0 ? work.disk_i[0] : 0;  // (m = 0: nothing to pad)
     for (std::size_t k = m; k < end; ++k) {
-        work.disk_i[k] = 0;
-        work.disk_j[k] = 0;
+        work.disk_i[k] = own;
+        work.disk_j[k] = own;
         work.contact_dx[k] = 1.0;
         work.contact_dy[k] = 0.0;
         work.contact_dist2[k] = 1.0;
