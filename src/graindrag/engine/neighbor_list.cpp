@@ -144,24 +144,21 @@ namespace {
 
 /// Append to row[m…] the members j > i of the cell-ordered range [k0, k1) within r_i + r_j +
 /// skin of r_i (branch-free; with AVX-512 eight candidates per iteration from contiguous loads).
-/// Returns the new m. Which pairs at exactly the reach enter the list does not matter to the
-/// physics (only touching pairs contribute), so the two paths need not round alike.
+/// `r_i` comes shifted by the periodic image of the range's cells (the stencil's cells across
+/// a periodic seam lie one box length away), so r_i − r_j is the minimum image with no wrap per
+/// candidate. Returns the new m. Which pairs at exactly the reach enter the list does not matter
+/// to the physics (only touching pairs contribute), so the two paths need not round alike.
 std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2 r_i,
-                       double r_i_radius, double skin, const geometry::Box& box,
-                       const std::uint32_t* __restrict members, const Vec2* __restrict position,
-                       const double* __restrict radius, std::uint32_t* __restrict row,
-                       std::size_t m) {
+                       double r_i_reach, const std::uint32_t* __restrict members,
+                       const Vec2* __restrict position, const double* __restrict radius,
+                       std::uint32_t* __restrict row, std::size_t m) {
     std::uint32_t k = k0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     const double* xy = &position[0].x;
     const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
     const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
     const __m512d xi = _mm512_set1_pd(r_i.x), yi = _mm512_set1_pd(r_i.y);
-    const __m512d ri_radius = _mm512_set1_pd(r_i_radius);
-    const __m512d skin_v = _mm512_set1_pd(skin);
-    const __m512d lx = _mm512_set1_pd(box.length_x), ly = _mm512_set1_pd(box.length_y);
-    const __m512d hx = _mm512_set1_pd(0.5 * box.length_x), hy = _mm512_set1_pd(0.5 * box.length_y);
-    const __m512d mhx = _mm512_set1_pd(-0.5 * box.length_x), mhy = _mm512_set1_pd(-0.5 * box.length_y);
+    const __m512d ri_reach = _mm512_set1_pd(r_i_reach);
     const __m256i iv = _mm256_set1_epi32(static_cast<int>(i));
     for (; k < k1; k += 8) {
         const std::uint32_t left = k1 - k;
@@ -169,15 +166,9 @@ std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2
         const auto words = static_cast<std::uint32_t>(left >= 8 ? 0xffffu : (1u << (2 * left)) - 1u);
         const __m512d lo = _mm512_maskz_loadu_pd(static_cast<__mmask8>(words & 0xffu), xy + 2 * std::size_t{k});
         const __m512d hi = _mm512_maskz_loadu_pd(static_cast<__mmask8>(words >> 8), xy + 2 * std::size_t{k} + 8);
-        __m512d dx = _mm512_sub_pd(xi, _mm512_permutex2var_pd(lo, even, hi));
-        __m512d dy = _mm512_sub_pd(yi, _mm512_permutex2var_pd(lo, odd, hi));
-        dx = _mm512_mask_sub_pd(dx, _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ), dx, lx);
-        dx = _mm512_mask_add_pd(dx, _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ), dx, lx);
-        if (box.periodic_y) {
-            dy = _mm512_mask_sub_pd(dy, _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ), dy, ly);
-            dy = _mm512_mask_add_pd(dy, _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ), dy, ly);
-        }
-        const __m512d reach = _mm512_add_pd(_mm512_add_pd(ri_radius, _mm512_maskz_loadu_pd(lanes, radius + k)), skin_v);
+        const __m512d dx = _mm512_sub_pd(xi, _mm512_permutex2var_pd(lo, even, hi));
+        const __m512d dy = _mm512_sub_pd(yi, _mm512_permutex2var_pd(lo, odd, hi));
+        const __m512d reach = _mm512_add_pd(ri_reach, _mm512_maskz_loadu_pd(lanes, radius + k));
         const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
         const __m256i j = _mm256_maskz_loadu_epi32(lanes, members + k);
         const __mmask8 keep = static_cast<__mmask8>(
@@ -191,8 +182,8 @@ std::size_t scan_cells(std::uint32_t k0, std::uint32_t k1, std::uint32_t i, Vec2
 #endif
     for (; k < k1; ++k) {
         const std::uint32_t j = members[k];
-        const double reach = r_i_radius + radius[k] + skin;
-        const bool keep = (j > i) & (norm2(box.minimum_image_wrapped(r_i, position[k])) < reach * reach);
+        const double reach = r_i_reach + radius[k];
+        const bool keep = (j > i) & (norm2(r_i - position[k]) < reach * reach);
         row[m] = j;
         m += keep ? 1 : 0;
     }
@@ -347,7 +338,11 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
         // The stencil as ranges of the cell-ordered arrays: the three cells of a stencil row are
         // adjacent there unless the row wraps around the periodic seam. Consecutive disks of the
         // space-filling numbering often share a cell, and then its stencil.
+        // Each range's periodic image: a cell across the seam in x (or in y, where periodic)
+        // lies one box length from the disk's own, by range_shift. (Cells merged into a range
+        // are adjacent in x without a seam between them: they share it.)
         std::uint32_t range_begin[9], range_end[9];
+        Vec2 range_shift[9];
         std::size_t n_ranges = 0, n_candidates = 0;
         const auto set_stencil = [&](int cell) {
             const int cx = cell % ncx, cy = cell / ncx;
@@ -355,18 +350,26 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             n_candidates = 0;
             for (int dy = -1; dy <= 1; ++dy) {
                 int ny = cy + dy;
-                if (box.periodic_y) ny += ny < 0 ? ncy : (ny >= ncy ? -ncy : 0);
-                else if (ny < 0 || ny >= ncy) continue;
+                double shift_y = 0.0;
+                if (box.periodic_y) {
+                    if (ny < 0) { ny += ncy; shift_y = -box.length_y; }
+                    else if (ny >= ncy) { ny -= ncy; shift_y = box.length_y; }
+                } else if (ny < 0 || ny >= ncy) {
+                    continue;
+                }
                 std::size_t previous = cell_start.size();
                 for (int dx = -1; dx <= 1; ++dx) {
                     int nx = cx + dx;
-                    nx += nx < 0 ? ncx : (nx >= ncx ? -ncx : 0);
+                    double shift_x = 0.0;
+                    if (nx < 0) { nx += ncx; shift_x = -box.length_x; }
+                    else if (nx >= ncx) { nx -= ncx; shift_x = box.length_x; }
                     const auto c = static_cast<std::size_t>(ny * ncx + nx);
                     if (c == previous + 1) {
                         range_end[n_ranges - 1] = cell_start[c + 1];
                     } else {
                         range_begin[n_ranges] = cell_start[c];
                         range_end[n_ranges] = cell_start[c + 1];
+                        range_shift[n_ranges] = {shift_x, shift_y};
                         ++n_ranges;
                     }
                     previous = c;
@@ -386,7 +389,7 @@ void NeighborList::build_pairs(const geometry::Box& box, const Disks& disks, dou
             if (row.size() < n_candidates + 8) row.resize(n_candidates + 8);
             std::size_t m = 0;
             for (std::size_t a = 0; a < n_ranges; ++a)
-                m = scan_cells(range_begin[a], range_end[a], i, r_i, r_i_radius, skin, box,
+                m = scan_cells(range_begin[a], range_end[a], i, r_i - range_shift[a], r_i_radius + skin,
                                cell_members.data(), cell_position.data(), cell_radius.data(),
                                row.data(), m);
             // Canonical order (see header). The j of a row are distinct (the stencil's cells
