@@ -7,7 +7,8 @@
 # libomp-14-dev); exits 0 with a message where they are missing. Two builds: -march=native (the
 # AVX-512 kernels here) and portable (the scalar kernels, where session 20 found a race), each
 # run on teams of 2 and 3 threads: about 13 minutes on 2 cores.
-#   scripts/tsan-check.sh [ctest -R regex]      (build folders build-tsan-native, -portable)
+#   [TSAN_ARCHES="native portable"] scripts/tsan-check.sh [ctest -R regex]
+#                                               (build folders build-tsan-native, -portable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 filter="${1:-}"
@@ -21,7 +22,7 @@ fi
 libomp="$(dirname "$archer")/libomp.so"
 export OMP_TOOL_LIBRARIES="$archer" LD_LIBRARY_PATH="$(dirname "$archer")${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export TSAN_OPTIONS="halt_on_error=1 exitcode=66 ignore_noninstrumented_modules=1 ${TSAN_OPTIONS:-}"
-for arch in native portable; do
+for arch in ${TSAN_ARCHES:-native portable}; do
   build_dir="build-tsan-$arch"
   arch_flag=""; [ "$arch" = native ] && arch_flag="-march=native"
   cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
