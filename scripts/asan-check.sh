@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -march=native:
-# the AVX-512 kernels here, whose masked loads and 8-entry slack stores are what it watches
-# most). Any report fails the test that shows it (-fno-sanitize-recover). OpenMPI leaks at
+# the AVX-512 kernels here; their intrinsics' own accesses may escape it, the code around them
+# does not). Any report fails the test that shows it (-fno-sanitize-recover). OpenMPI leaks at
 # MPI_Finalize (every frame of those leaks in libmpi, libopen-pal or its plug-ins), so the one
 # test that runs mpirun does without the leak check. About 11 minutes on 2 cores.
 #   scripts/asan-check.sh          (build folder build-asan)
