@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The threaded engine under ThreadSanitizer: the unit and validation tests built with clang,
+# The threaded engine under ThreadSanitizer: the whole suite built with clang,
 # LLVM's OpenMP runtime (libomp) and its Archer tool, which tells ThreadSanitizer what OpenMP's
 # barriers and regions order (GCC's libgomp is not instrumented: every barrier would be reported).
 # Fails on any report. The wavefront's spin-waits on a team and the force blocks' spills are what
 # it watches most (docs/performance.md, session 20). Needs clang and libomp-dev (Debian: clang-14,
 # libomp-14-dev); exits 0 with a message where they are missing. Two builds: -march=native (the
 # AVX-512 kernels here) and portable (the scalar kernels, where session 20 found a race), each
-# run on teams of 2 and 3 threads: about 13 minutes on 2 cores.
+# run on teams of 2 and 3 threads, and the end-to-end tests (the executable) on 2: about 17 minutes
+# on 2 cores.
 #   [TSAN_ARCHES="native portable"] scripts/tsan-check.sh [ctest -R regex]
 #                                               (build folders build-tsan-native, -portable)
 set -euo pipefail
@@ -30,14 +31,17 @@ for arch in ${TSAN_ARCHES:-native portable}; do
     -DCMAKE_CXX_FLAGS="-fsanitize=thread $arch_flag" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
     -DOpenMP_CXX_FLAGS="-fopenmp=libomp" -DOpenMP_CXX_LIB_NAMES=omp -DOpenMP_omp_LIBRARY="$libomp" \
     > "$build_dir.cmake.log" 2>&1 || { cat "$build_dir.cmake.log"; exit 1; }
-  # The executable's own operator new (huge pages, src/app/huge_pages.cpp) collides with
-  # ThreadSanitizer's, so only the test executables are built; the end-to-end tests, which run
-  # the executable, are left out.
-  cmake --build "$build_dir" -j "$(nproc)" --target graindrag_unit_tests graindrag_validation_tests
+  cmake --build "$build_dir" -j "$(nproc)"
   # Teams of 2 and 3 threads (the tests pick their own counts where they compare them).
   for threads in 2 3; do
     echo "tsan-check: $arch build, OMP_NUM_THREADS=$threads"
     OMP_NUM_THREADS=$threads ctest --test-dir "$build_dir" --output-on-failure -j 1 -L "unit|validation" \
       ${filter:+-R "$filter"} --timeout 1200
   done
+  # The end-to-end tests run the executable (built with ThreadSanitizer too: its huge-page
+  # operator new steps aside for the sanitizer's), once, on 2 threads: checkpoints, sweeps,
+  # fields and the benchmark scripts' runs. About 2 minutes a build.
+  echo "tsan-check: $arch build, end-to-end, OMP_NUM_THREADS=2"
+  OMP_NUM_THREADS=2 ctest --test-dir "$build_dir" --output-on-failure -j 1 -L e2e ${filter:+-R "$filter"} \
+    --timeout 1200
 done

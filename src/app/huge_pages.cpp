@@ -10,7 +10,19 @@
 // kB) had every 64-byte vector load of the kick-drift split over two lines (2–4% of the step,
 // docs/performance.md, session 8). Smaller ones go to malloc as before. This
 // replaces the global operator new/delete of the graindrag executable only (not of the
-// libraries or the tests). Without Linux's madvise it is plain malloc.
+// libraries or the tests). Without Linux's madvise it is plain malloc. Under ThreadSanitizer
+// (and clang's MemorySanitizer) the sanitizer's runtime brings its own operator new, statically
+// linked, so this file compiles to nothing there (scripts/tsan-check.sh runs the executable too).
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define GRAINDRAG_SANITIZER_OWNS_NEW 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__)
+#define GRAINDRAG_SANITIZER_OWNS_NEW 1
+#endif
+
+#ifndef GRAINDRAG_SANITIZER_OWNS_NEW
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -73,3 +85,5 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::fre
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+#endif  // GRAINDRAG_SANITIZER_OWNS_NEW

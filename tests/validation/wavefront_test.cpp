@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -311,6 +312,72 @@ TEST(Wavefront, TeamsOfThreadsGiveTheOneThreadTrajectory) {
             EXPECT_EQ(windowed.last_force_stats().max_overlap, one->last_force_stats().max_overlap);
             expect_identical(windowed.state(), one->state());
             expect_same_springs(windowed, *one);
+        }
+    }
+}
+
+// An allocation that fails inside a window (injected: the forces of one block in one step
+// throw std::bad_alloc) on one thread and on teams of 2 and 3, in the first step of a pass
+// (the thread whose steps the others wait for), in a later thread's share (the thread after
+// it waits for its blocks) and in a window's second pass: run() throws it rather than ending
+// the program or hanging in the team's waits, and leaves the state that run() of as many steps
+// would (the window undone, the step before it closed): the same disks, fixed grains' loads and
+// springs, bit for bit. From there the run goes on, windows again, to the ordinary trajectory.
+TEST(Wavefront, AFailedAllocationInAWindowLeavesTheStateOfItsStart) {
+    struct Fault {
+        std::size_t window_step, block;
+        int threads;
+    };
+    struct Bed {
+        const char* name;
+        State start;
+        std::vector<Fault> faults;
+    };
+    // Passes of 8 steps: on 3 threads steps 0–1, 2–4 and 5–7 (pass_share); on 2, 0–3 and 4–7.
+    std::vector<Fault> periodic_faults = {{0, 0, 1}, {5, 2, 1}, {0, 0, 2}, {6, 1, 2}, {0, 0, 3}, {2, 1, 3},
+                                          {7, 3, 3}, {9, 2, 3}};
+    std::vector<Fault> wall_faults = {{3, 2, 2}, {2, 0, 3}};
+#ifndef GRAINDRAG_OPENMP
+    std::erase_if(periodic_faults, [](const Fault& f) { return f.threads > 1; });
+    wall_faults.clear();
+#endif
+    const std::vector<Bed> beds = {{"periodic", gas(true), periodic_faults}, {"walls", gas(false), wall_faults}};
+    for (const Bed& bed : beds) {
+        for (const Fault& f : bed.faults) {
+            SCOPED_TRACE(fmt::format("{} bed, fault in step {} block {}, {} threads", bed.name, f.window_step,
+                                     f.block, f.threads));
+            const Threads team(f.threads);
+            Simulation windowed(model(), bed.start);
+            windowed.set_wavefront_depth(8);
+            windowed.set_wavefront_passes(8);
+            windowed.run(40);
+            const std::uint64_t windows_before = windowed.wavefront_windows();
+            windowed.inject_wavefront_fault(f.window_step, f.block);
+            EXPECT_THROW(windowed.run(200), std::bad_alloc);
+            const std::uint64_t failed_at = windowed.state().step;
+            EXPECT_GE(failed_at, 40u);
+            EXPECT_LT(failed_at, 240u);
+            // The one-thread ordinary loop, stopped at the same step.
+            std::unique_ptr<Simulation> ordinary;
+            {
+                const OneThread one_thread;
+                ordinary = run_with_depth(bed.start, 1, failed_at);
+            }
+            expect_identical(windowed.state(), ordinary->state());
+            expect_same_springs(windowed, *ordinary);
+            // On from there: the fault is spent, windows run again.
+            windowed.run(300 - failed_at);
+            {
+                const OneThread one_thread;
+                ordinary->run(300 - failed_at);
+            }
+            EXPECT_GT(windowed.wavefront_windows(), windows_before);
+            if (f.threads > 1) {
+                EXPECT_GT(windowed.wavefront_team_passes(), 0u);
+            }
+            EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary->neighbor_list().rebuild_count);
+            expect_identical(windowed.state(), ordinary->state());
+            expect_same_springs(windowed, *ordinary);
         }
     }
 }

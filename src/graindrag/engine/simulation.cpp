@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <string>
 
 #include <fmt/format.h>
@@ -66,11 +67,24 @@ void Simulation::run(std::uint64_t n_steps) {
         const bool fused = s > 0;
         const bool team_path = kick_drift_has_team_path(d, list_.reference_positions());
         const bool windows = team_path && wavefront_depth() > 1;
-        if (windows && wavefront_cooldown_ == 0)
-            if (const std::uint64_t done = run_wavefront_steps(n_steps - s, fused)) {
+        if (windows && wavefront_cooldown_ == 0) {
+            std::uint64_t done = 0;
+            try {
+                done = run_wavefront_steps(n_steps - s, fused);
+            } catch (const std::bad_alloc&) {
+                // The window was undone (simulation_wavefront.cpp): close the step before it as
+                // below, so that the state is the one run(s) leaves.
+                if (fused) {
+                    kick_disks(d, h, mu_b_g);
+                    kick_intruder(state_.intruder, h);
+                }
+                throw;
+            }
+            if (done > 0) {
                 s += done;
                 continue;
             }
+        }
         if (team_path && team_size_for(d.size()) > 1) {
             // As many steps as one team can take; between windows those of the cooldown, or one,
             // so that the next window can start.

@@ -89,6 +89,13 @@ public:
     /// window starts only if its first pass gets 2). Below 1 windows are undone often (tests
     /// of the undo); above, they are shorter near a rebuild.
     void set_wavefront_guard(double speed_factor);
+    /// Tests of the failure path: the forces of force block `block` in step `window_step` of the
+    /// next wavefront window that reaches it throw std::bad_alloc (once), as an allocation that
+    /// fails there would. run() then throws it with the state of the window's start, closed as
+    /// at run()'s end, so that the run can go on from there on its own trajectory.
+    void inject_wavefront_fault(std::size_t window_step, std::size_t block) {
+        wavefront_fault_ = {window_step, block};
+    }
     /// How many force blocks ahead of its own the pairs of a block reach (as of the last window
     /// tried, run or declined; 0 before any; diagnostics).
     [[nodiscard]] std::size_t wavefront_block_reach() const { return wavefront_reach_; }
@@ -214,6 +221,9 @@ private:
     std::uint64_t wavefront_team_passes_ = 0;
     std::uint64_t wavefront_last_step_ = ~std::uint64_t{0};  ///< the step the last window ended at
     bool wavefront_last_descending_ = false;                 ///< its last pass's direction
+    struct WavefrontFault {
+        std::size_t step = ~std::size_t{0}, block = ~std::size_t{0};
+    } wavefront_fault_;  ///< inject_wavefront_fault (none by default)
     WindowSnapshot snapshot_;
 };
 

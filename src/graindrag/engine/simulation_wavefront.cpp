@@ -57,6 +57,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <new>
 #include <thread>
 #include <utility>
 
@@ -96,11 +97,12 @@ std::size_t partner_block_reach(const NeighborList& list, const std::vector<Bloc
 /// Wait until `progress` reaches `blocks` (another thread's step publishes it with release
 /// after each block's forces; the acquire here makes those forces visible).
 /// Spins a while (about 30 µs on this CPU), then yields: with more threads than free cores the
-/// step waited for needs the core. Returns early once `abort` is set (a thread of the team
-/// threw, so the blocks waited for may never come).
-void wait_for(const WavefrontProgress& progress, std::size_t blocks, const std::atomic<bool>& abort) {
+/// step waited for needs the core. Returns false once `abort` is set (a thread of the team
+/// threw, so the blocks waited for may never come): the waiting thread then leaves its share,
+/// so that no step changes a block that the window's first step has not saved.
+[[nodiscard]] bool wait_for(const WavefrontProgress& progress, std::size_t blocks, const std::atomic<bool>& abort) {
     for (std::size_t spins = 0; progress.blocks.load(std::memory_order_acquire) < blocks; ++spins) {
-        if (abort.load(std::memory_order_relaxed)) return;
+        if (abort.load(std::memory_order_relaxed)) return false;
         if (spins >= 1024) {
             std::this_thread::yield();
             continue;
@@ -109,6 +111,7 @@ void wait_for(const WavefrontProgress& progress, std::size_t blocks, const std::
         __builtin_ia32_pause();
 #endif
     }
+    return true;
 }
 
 /// Thread tid's steps [begin, end) of a pass of `steps` on a team of n_threads (at most
@@ -194,6 +197,8 @@ void Simulation::wavefront_kick_block(std::size_t step, std::size_t b, std::size
 
 void Simulation::wavefront_forces_of_block(std::size_t step, std::size_t b, bool first_front, bool* blow_up) {
     const BlockRange& r = scratch_.ranges[b];
+    if (step == wavefront_fault_.step && b == wavefront_fault_.block) [[unlikely]]
+        throw std::bad_alloc();  // inject_wavefront_fault (tests)
     if (step == 0) snapshot_.save_springs(list_, r.pair_begin, r.pair_end);
     // A pass's first front finds the disks ahead and the springs in memory, as an ordinary step
     // does; the later ones find them in the cache, where the prefetches only cost instructions.
@@ -213,7 +218,8 @@ void Simulation::run_wavefront_pass_ascending(std::size_t first, std::size_t ste
         for (std::size_t k = k_begin; k < k_end && k * lag <= t; ++k) {  // the steps in order
             const std::size_t b = t - k * lag;
             if (b < n_blocks) {
-                if (k == k_begin && k > 0) wait_for(progress[k - 1], b + 1, *abort);  // its forces of 0 … b
+                // Step k − 1's forces of 0 … b.
+                if (k == k_begin && k > 0 && !wait_for(progress[k - 1], b + 1, *abort)) return;
                 wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
             }
             if (b >= reach && b - reach < n_blocks) {
@@ -237,7 +243,8 @@ void Simulation::run_wavefront_pass_descending(std::size_t first, std::size_t st
             if (from_top >= n_blocks) continue;
             const std::size_t b = n_blocks - 1 - from_top;
             // Step k − 1's forces of B − 1 … b − L (of all blocks near the bottom), counted from the top.
-            if (k == k_begin && k > 0) wait_for(progress[k - 1], n_blocks - (b >= lag ? b - lag : 0), *abort);
+            if (k == k_begin && k > 0 && !wait_for(progress[k - 1], n_blocks - (b >= lag ? b - lag : 0), *abort))
+                return;
             wavefront_kick_block(first + k, b, reach, fused_first, max_speed2);
             wavefront_forces_of_block(first + k, b, k == 0, blow_up);
             if (k + 1 == k_end && k_end < steps) progress[k].blocks.store(from_top + 1, std::memory_order_release);
@@ -356,25 +363,36 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
     // ordinary step or a rebuild (which end at the top block) descending, after a window that
     // ended at this step the other way from its last pass.
     bool descending = !(wavefront_last_step_ == state_.step && wavefront_last_descending_);
-    while (steps > 0) {
-        const std::size_t first = depth;
-        run_wavefront_pass(descending, first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
-        ++(descending ? wavefront_descending_passes_ : wavefront_ascending_passes_);
-        wavefront_last_descending_ = descending;
-        descending = !descending;
-        depth += steps;
-        for (std::size_t step = first; step < depth && !undo; ++step) {
-            bound = grown_displacement_bound(bound, max_speed2[step]);
-            undo = list_.stale(bound * bound, d, state_.intruder) || blow_up[step];
-        }
-        if (undo || !std::isfinite(max_speed2[depth - 1])) break;
-        const std::size_t most = std::min(fronts, max_depth - depth);
-        steps = wavefront_guarded_steps(bound, max_speed2[depth - 1], most);
-        if (most >= 2 && steps < most) {
-            bound = wavefront_exact_bound(bound);
+    try {
+        while (steps > 0) {
+            const std::size_t first = depth;
+            run_wavefront_pass(descending, first, steps, reach, fused_first, max_speed2.data(), blow_up.data());
+            ++(descending ? wavefront_descending_passes_ : wavefront_ascending_passes_);
+            wavefront_last_descending_ = descending;
+            descending = !descending;
+            depth += steps;
+            for (std::size_t step = first; step < depth && !undo; ++step) {
+                bound = grown_displacement_bound(bound, max_speed2[step]);
+                undo = list_.stale(bound * bound, d, state_.intruder) || blow_up[step];
+            }
+            if (undo || !std::isfinite(max_speed2[depth - 1])) break;
+            const std::size_t most = std::min(fronts, max_depth - depth);
             steps = wavefront_guarded_steps(bound, max_speed2[depth - 1], most);
+            if (most >= 2 && steps < most) {
+                bound = wavefront_exact_bound(bound);
+                steps = wavefront_guarded_steps(bound, max_speed2[depth - 1], most);
+            }
+            if (steps < 2) break;  // as for the first pass: a single step is left to run()
         }
-        if (steps < 2) break;  // as for the first pass: a single step is left to run()
+    } catch (...) {
+        // A step of a pass threw (an allocation; the team's other threads have left their
+        // shares): the window is undone as for a stale list below, so that the exception leaves
+        // the state of the window's start, and the ordinary step runs next.
+        wavefront_fault_ = {};
+        snapshot_.restore(d, list_);
+        for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
+        wavefront_cooldown_ = std::max<std::size_t>(depth, 1);
+        throw;
     }
     snapshot_.finish();
     if (undo) {

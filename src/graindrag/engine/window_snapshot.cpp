@@ -40,6 +40,9 @@ void copy_range(const std::vector<T>& from, std::vector<T>& to, std::size_t firs
 }  // namespace
 
 void WindowSnapshot::begin(const Disks& disks, const NeighborList& list) {
+    disk_ranges_.clear();
+    spring_ranges_.clear();
+    fixed_saved_ = false;
     const std::size_t n = disks.n_mobile;
     position_.resize(n);
     velocity_.resize(n);
@@ -48,8 +51,8 @@ void WindowSnapshot::begin(const Disks& disks, const NeighborList& list) {
     angular_velocity_.resize(n);
     load_.resize(n);
     spring_.resize(list.pair_spring.size());
-    disk_ranges_.clear();
-    spring_ranges_.clear();
+    fixed_load_.assign(disks.load.begin() + static_cast<std::ptrdiff_t>(n), disks.load.end());
+    fixed_saved_ = true;
 }
 
 void WindowSnapshot::save_disks(const Disks& disks, std::size_t first, std::size_t last) {
@@ -87,12 +90,15 @@ void WindowSnapshot::restore(Disks& disks, NeighborList& list) const {
         copy_range(load_, disks.load, r.first, r.last);
     }
     for (const Range& r : spring_ranges_) copy_range(spring_, list.pair_spring, r.first, r.last);
+    if (fixed_saved_)
+        std::copy(fixed_load_.begin(), fixed_load_.end(),
+                  disks.load.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile));
 }
 
 std::size_t WindowSnapshot::memory_bytes() const {
     return heap_bytes(position_) + heap_bytes(velocity_) + heap_bytes(image_x_) + heap_bytes(angle_) +
-           heap_bytes(angular_velocity_) + heap_bytes(load_) + heap_bytes(spring_) + heap_bytes(disk_ranges_) +
-           heap_bytes(spring_ranges_);
+           heap_bytes(angular_velocity_) + heap_bytes(load_) + heap_bytes(fixed_load_) + heap_bytes(spring_) +
+           heap_bytes(disk_ranges_) + heap_bytes(spring_ranges_);
 }
 
 }  // namespace graindrag::engine
