@@ -4,10 +4,12 @@
 # barriers and regions order (GCC's libgomp is not instrumented: every barrier would be reported).
 # Fails on any report. The wavefront's spin-waits on a team and the force blocks' spills are what
 # it watches most (docs/performance.md, session 20). Needs clang and libomp-dev (Debian: clang-14,
-# libomp-14-dev); exits 0 with a message where they are missing. Two builds: -march=native (the
-# AVX-512 kernels here) and portable (the scalar kernels, where session 20 found a race), each
-# run on teams of 2 and 3 threads, and the end-to-end tests (the executable) on 2: about 17 minutes
-# on 2 cores.
+# libomp-14-dev); exits 0 with a message where they are missing. Two builds: -march=native and
+# portable. Clang 14 instruments accesses of up to 16 bytes only: the native build's 32- and
+# 64-byte vector loads and stores (the AVX-512 kernels) are invisible to it, and it checks the
+# scalar code around them; the portable build checks the kernels' logic in scalar form (where
+# session 20 found a race). Each runs on teams of 2 and 3 threads, and the end-to-end tests (the
+# executable) on 2: about 17 minutes on 2 cores.
 #   [TSAN_ARCHES="native portable"] scripts/tsan-check.sh [ctest -R regex]
 #                                               (build folders build-tsan-native, -portable)
 set -euo pipefail
