@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <new>
 #include <string>
 
 #include <fmt/format.h>
@@ -69,12 +68,15 @@ void Simulation::run(std::uint64_t n_steps) {
         const bool windows = team_path && wavefront_depth() > 1;
         if (windows && wavefront_cooldown_ == 0) {
             std::uint64_t done = 0;
+            const std::uint64_t step_before = state_.step;
             try {
                 done = run_wavefront_steps(n_steps - s, fused);
-            } catch (const std::bad_alloc&) {
-                // The window was undone (simulation_wavefront.cpp): close the step before it as
-                // below, so that the state is the one run(s) leaves.
-                if (fused) {
+            } catch (...) {
+                // Thrown inside the window's steps (an allocation), the window is undone
+                // (simulation_wavefront.cpp): close the step before it as below, so that the
+                // state is the one run(s) leaves. (A blow-up found after the window's steps
+                // leaves the state at that step's forces, as on the ordinary path.)
+                if (fused && state_.step == step_before) {
                     kick_disks(d, h, mu_b_g);
                     kick_intruder(state_.intruder, h);
                 }

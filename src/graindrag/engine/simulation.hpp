@@ -43,6 +43,10 @@ public:
     /// further and must not be checkpointed.
     void step();
     /// n steps; faster than n × step() (one pass over the disks per step fewer), same result.
+    /// Throws as step() does. An allocation that fails inside a wavefront window throws
+    /// std::bad_alloc with the state that run() of the steps before the window leaves (the
+    /// window undone; the run can go on from it). Elsewhere a failed allocation inside the
+    /// team's parallel regions ends the program, as OpenMP does with any exception there.
     void run(std::uint64_t n_steps);
     /// Throws SimulationError if any position, velocity or ω is not finite (O(N)).
     void check_finite() const;
