@@ -11,10 +11,12 @@
 // docs/performance.md, session 8). Smaller ones go to malloc as before. This
 // replaces the global operator new/delete of the graindrag executable only (not of the
 // libraries or the tests). Without Linux's madvise it is plain malloc. Under ThreadSanitizer
-// (and clang's MemorySanitizer) the sanitizer's runtime brings its own operator new, statically
-// linked, so this file compiles to nothing there (scripts/tsan-check.sh runs the executable too).
+// (and clang's AddressSanitizer and MemorySanitizer) the sanitizer's runtime brings its own
+// operator new, statically linked, so this file compiles to nothing there
+// (scripts/tsan-check.sh runs the executable too; GCC's AddressSanitizer, a shared library,
+// lets it be).
 #if defined(__has_feature)
-#if __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#if __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(address_sanitizer)
 #define GRAINDRAG_SANITIZER_OWNS_NEW 1
 #endif
 #endif

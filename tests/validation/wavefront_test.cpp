@@ -333,16 +333,18 @@ TEST(Wavefront, AFailedAllocationInAWindowLeavesTheStateOfItsStart) {
         State start;
         std::vector<Fault> faults;
     };
-    // Passes of 8 steps: on 3 threads steps 0–1, 2–4 and 5–7 (pass_share); on 2, 0–3 and 4–7.
+    // Passes of 8 steps (where the guard leaves them whole): on 3 threads steps 0–1, 2–4 and 5–7
+    // (pass_share), on 2 threads 0–2 and 3–7.
     std::vector<Fault> periodic_faults = {{0, 0, 1}, {5, 2, 1}, {0, 0, 2}, {6, 1, 2}, {0, 0, 3}, {2, 1, 3},
                                           {7, 3, 3}, {9, 2, 3}};
-    std::vector<Fault> wall_faults = {{3, 2, 2}, {2, 0, 3}};
+    std::vector<Fault> wall_faults = {{1, 2, 2}, {2, 0, 3}};
 #ifndef GRAINDRAG_OPENMP
     std::erase_if(periodic_faults, [](const Fault& f) { return f.threads > 1; });
     wall_faults.clear();
 #endif
     const std::vector<Bed> beds = {{"periodic", gas(true), periodic_faults}, {"walls", gas(false), wall_faults}};
     for (const Bed& bed : beds) {
+        std::size_t inside_a_run = 0;  // failures in a window that started inside run(): the closing kick
         for (const Fault& f : bed.faults) {
             SCOPED_TRACE(fmt::format("{} bed, fault in step {} block {}, {} threads", bed.name, f.window_step,
                                      f.block, f.threads));
@@ -352,11 +354,14 @@ TEST(Wavefront, AFailedAllocationInAWindowLeavesTheStateOfItsStart) {
             windowed.set_wavefront_passes(8);
             windowed.run(40);
             const std::uint64_t windows_before = windowed.wavefront_windows();
+            const std::uint64_t rollbacks_before = windowed.wavefront_rollbacks();
             windowed.inject_wavefront_fault(f.window_step, f.block);
             EXPECT_THROW(windowed.run(200), std::bad_alloc);
             const std::uint64_t failed_at = windowed.state().step;
             EXPECT_GE(failed_at, 40u);
             EXPECT_LT(failed_at, 240u);
+            inside_a_run += failed_at > 40;
+            EXPECT_GT(windowed.wavefront_rollbacks(), rollbacks_before) << "the failed window is undone";
             // The one-thread ordinary loop, stopped at the same step.
             std::unique_ptr<Simulation> ordinary;
             {
@@ -378,6 +383,9 @@ TEST(Wavefront, AFailedAllocationInAWindowLeavesTheStateOfItsStart) {
             EXPECT_EQ(windowed.neighbor_list().rebuild_count, ordinary->neighbor_list().rebuild_count);
             expect_identical(windowed.state(), ordinary->state());
             expect_same_springs(windowed, *ordinary);
+        }
+        if (!bed.faults.empty()) {
+            EXPECT_GT(inside_a_run, 0u) << "no failure in a window that started inside run()";
         }
     }
 }

@@ -94,9 +94,10 @@ public:
     /// of the undo); above, they are shorter near a rebuild.
     void set_wavefront_guard(double speed_factor);
     /// Tests of the failure path: the forces of force block `block` in step `window_step` of the
-    /// next wavefront window that reaches it throw std::bad_alloc (once), as an allocation that
-    /// fails there would. run() then throws it with the state of the window's start, closed as
-    /// at run()'s end, so that the run can go on from there on its own trajectory.
+    /// next wavefront window that reaches it throw std::bad_alloc, as an allocation that fails
+    /// there would (armed until a window fails). run() then throws it with the state of the
+    /// window's start, closed as at run()'s end, so that the run can go on from there on its
+    /// own trajectory; the window counts as undone (wavefront_rollbacks).
     void inject_wavefront_fault(std::size_t window_step, std::size_t block) {
         wavefront_fault_ = {window_step, block};
     }

@@ -391,6 +391,8 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         wavefront_fault_ = {};
         snapshot_.restore(d, list_);
         for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
+        ++wavefront_rollbacks_;
+        wavefront_undone_steps_ += depth;  // (the steps of the passes completed)
         wavefront_cooldown_ = std::max<std::size_t>(depth, 1);
         throw;
     }
