@@ -157,6 +157,30 @@ TEST(Cli, ResumeGivesBitIdenticalFinalState) {
     EXPECT_EQ(read_all(dir / "a" / "timeseries.csv"), read_all(dir / "b" / "timeseries.csv"));
 }
 
+// A bed large enough for a team of threads (4000 grains; teams from 2048): 400 steps on 2
+// threads straight, and 200 on one thread then --resume to 400 on 2, give the same final
+// state and time series, bit for bit (the engine's results do not depend on the thread count,
+// across a checkpoint too). Under ThreadSanitizer (scripts/tsan-check.sh) this is the test
+// that runs the executable's team paths.
+TEST(Cli, ATeamOfThreadsAndAResumeGiveTheOneThreadRun) {
+    const graindrag::support::ScratchDir scratch_dir("e2e_team");
+    const fs::path& dir = scratch_dir.path();
+    const std::string common = "--set system.n_grains=4000 --set output.progress=none "
+                               "--set output.checkpoint_every=100 --set output.snapshot_every=0 ";
+    ASSERT_EQ(run("run " + common + "--set run.threads=2 --set time.steps=400 --out " + (dir / "a").string(), dir).status,
+              0);
+    ASSERT_EQ(run("run " + common + "--set run.threads=1 --set time.steps=200 --out " + (dir / "b").string(), dir).status,
+              0);
+    const auto r = run("run --resume " + (dir / "b").string() +
+                           " --set time.steps=400 --set run.threads=2 --set output.progress=none",
+                       dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(manifest_number(read_all(dir / "a" / "manifest.json"), "threads"), 2.0);
+    EXPECT_EQ(manifest_number(read_all(dir / "b" / "manifest.json"), "threads"), 2.0);
+    EXPECT_EQ(read_all(dir / "a" / "final.data"), read_all(dir / "b" / "final.data"));
+    EXPECT_EQ(read_all(dir / "a" / "timeseries.csv"), read_all(dir / "b" / "timeseries.csv"));
+}
+
 // output.bed_stress: four more columns, the bed's contact stress (positive trace in a bed pressed
 // by the pulled intruder), carried through a resume bit for bit (the springs come back with the
 // checkpoint); a resume that changes the key is refused before anything is written.
