@@ -143,6 +143,9 @@ private:
     /// Up to max_steps steps of run() as one wavefront window (one or more passes); 0 where it
     /// does not apply or the window was undone (the caller then takes a step the ordinary way).
     std::uint64_t run_wavefront_steps(std::uint64_t max_steps, bool fused_first);
+    /// Put back the state at the window's start (its snapshot) after `depth` of its steps: a
+    /// step would have needed a rebuild or blown up, or one threw; the ordinary step runs next.
+    void undo_wavefront_window(std::size_t depth);
     /// How many steps (at most `most`) the wavefront's guard lets a pass take from the
     /// displacement bound `bound` and the last step's max |v|² `speed2`.
     [[nodiscard]] std::size_t wavefront_guarded_steps(double bound, double speed2, std::size_t most) const;

@@ -305,6 +305,18 @@ std::size_t Simulation::wavefront_auto_fronts(std::size_t reach) const {
     return std::clamp(wavefront_cache_budget_ / footprint, wavefront_auto_depth, wavefront_max_depth);
 }
 
+void Simulation::undo_wavefront_window(std::size_t depth) {
+    snapshot_.restore(state_.disks, list_);
+    // The blocks' lists of the pairs holding a spring describe the last step of the window:
+    // found again at the next evaluation.
+    for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
+    ++wavefront_rollbacks_;
+    wavefront_undone_steps_ += depth;
+    // The ordinary steps that follow (at least one) recompute what the window left in the
+    // blocks and the fixed grains' loads (spills, statistics) before reading it.
+    wavefront_cooldown_ = std::max<std::size_t>(depth, 1);
+}
+
 std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fused_first) {
     Disks& d = state_.disks;
     if (max_steps < 2 || wavefront_depth() < 2 || !std::isfinite(last_max_speed2_)) return 0;
@@ -389,24 +401,12 @@ std::uint64_t Simulation::run_wavefront_steps(std::uint64_t max_steps, bool fuse
         // shares): the window is undone as for a stale list below, so that the exception leaves
         // the state of the window's start, and the ordinary step runs next.
         wavefront_fault_ = {};
-        snapshot_.restore(d, list_);
-        for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
-        ++wavefront_rollbacks_;
-        wavefront_undone_steps_ += depth;  // (the steps of the passes completed)
-        wavefront_cooldown_ = std::max<std::size_t>(depth, 1);
+        undo_wavefront_window(depth);  // (the steps of the passes completed)
         throw;
     }
     snapshot_.finish();
     if (undo) {
-        snapshot_.restore(d, list_);
-        // The blocks' lists of the pairs holding a spring describe the last step of the window:
-        // found again at the next evaluation.
-        for (ForceBlock& blk : scratch_.blocks) blk.spring_pairs_valid = false;
-        ++wavefront_rollbacks_;
-        wavefront_undone_steps_ += depth;
-        // The ordinary steps that follow recompute what the window left in the blocks and the
-        // fixed grains' loads (spills, statistics) before reading it.
-        wavefront_cooldown_ = depth;
+        undo_wavefront_window(depth);
         return 0;
     }
     for (std::size_t k = 0; k < depth; ++k) {

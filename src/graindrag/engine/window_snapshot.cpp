@@ -42,7 +42,7 @@ void copy_range(const std::vector<T>& from, std::vector<T>& to, std::size_t firs
 void WindowSnapshot::begin(const Disks& disks, const NeighborList& list) {
     disk_ranges_.clear();
     spring_ranges_.clear();
-    fixed_saved_ = false;
+    fixed_load_.clear();
     const std::size_t n = disks.n_mobile;
     position_.resize(n);
     velocity_.resize(n);
@@ -52,7 +52,6 @@ void WindowSnapshot::begin(const Disks& disks, const NeighborList& list) {
     load_.resize(n);
     spring_.resize(list.pair_spring.size());
     fixed_load_.assign(disks.load.begin() + static_cast<std::ptrdiff_t>(n), disks.load.end());
-    fixed_saved_ = true;
 }
 
 void WindowSnapshot::save_disks(const Disks& disks, std::size_t first, std::size_t last) {
@@ -90,9 +89,8 @@ void WindowSnapshot::restore(Disks& disks, NeighborList& list) const {
         copy_range(load_, disks.load, r.first, r.last);
     }
     for (const Range& r : spring_ranges_) copy_range(spring_, list.pair_spring, r.first, r.last);
-    if (fixed_saved_)
-        std::copy(fixed_load_.begin(), fixed_load_.end(),
-                  disks.load.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile));
+    std::copy(fixed_load_.begin(), fixed_load_.end(),
+              disks.load.begin() + static_cast<std::ptrdiff_t>(disks.n_mobile));  // (none if begin() threw)
 }
 
 std::size_t WindowSnapshot::memory_bytes() const {

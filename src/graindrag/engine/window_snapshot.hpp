@@ -41,7 +41,6 @@ private:
     std::vector<double> angle_, angular_velocity_;
     std::vector<Load> load_, fixed_load_;
     std::vector<double> spring_;
-    bool fixed_saved_ = false;
     std::vector<Range> disk_ranges_, spring_ranges_;
 };
 
